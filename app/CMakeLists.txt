@@ -1,0 +1,26 @@
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Commands over an optional layer are built only with that layer.
+if(NOT TARGET tensegrity_render)
+  list(FILTER APP_SOURCES EXCLUDE REGEX "cmd_render\\.cpp$")
+endif()
+if(NOT TARGET tensegrity_reports)
+  list(FILTER APP_SOURCES EXCLUDE REGEX "cmd_(report|paper)\\.cpp$")
+endif()
+set(TENSEGRITY_APP_EXCLUDE "" CACHE STRING
+    "Development only: regex of app sources to leave out of the CLI")
+if(TENSEGRITY_APP_EXCLUDE)
+  list(FILTER APP_SOURCES EXCLUDE REGEX "${TENSEGRITY_APP_EXCLUDE}")
+endif()
+add_executable(tensegrity ${APP_SOURCES})
+target_link_libraries(tensegrity PRIVATE tensegrity_solver CLI11::CLI11)
+if(TARGET tensegrity_render)
+  target_link_libraries(tensegrity PRIVATE tensegrity_render)
+  target_compile_definitions(tensegrity PRIVATE TENSEGRITY_HAVE_RENDER=1)
+endif()
+if(TARGET tensegrity_reports)
+  target_link_libraries(tensegrity PRIVATE tensegrity_reports)
+  target_compile_definitions(tensegrity PRIVATE TENSEGRITY_HAVE_REPORTS=1)
+endif()
+target_compile_definitions(tensegrity PRIVATE
+  TENSEGRITY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TENSEGRITY_VERSION="${PROJECT_VERSION}")

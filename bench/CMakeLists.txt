@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+# Each bench/bench_<area>.cpp is its own Google Benchmark executable.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tensegrity_solver benchmark::benchmark)
+  if(name STREQUAL "bench_render" AND TARGET tensegrity_render)
+    target_link_libraries(${name} PRIVATE tensegrity_render)
+  endif()
+  target_compile_definitions(${name} PRIVATE TENSEGRITY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

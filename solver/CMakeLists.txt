@@ -1,0 +1,13 @@
+# Every .cpp in solver/ belongs to the library: no OpenGL, no file formats
+# beyond the model and result files.
+file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(TENSEGRITY_SOLVER_EXCLUDE "" CACHE STRING
+    "Development only: regex of solver sources to leave out of the library")
+if(TENSEGRITY_SOLVER_EXCLUDE)
+  list(FILTER SOLVER_SOURCES EXCLUDE REGEX "${TENSEGRITY_SOLVER_EXCLUDE}")
+endif()
+add_library(tensegrity_solver STATIC ${SOLVER_SOURCES})
+target_include_directories(tensegrity_solver PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tensegrity_solver
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE Ceres::ceres)

@@ -1,0 +1,205 @@
+#include "solver/mechanics.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tensegrity {
+
+DofMap::DofMap(const Model& model) {
+  dof.resize(model.nodes.size());
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    for (int a = 0; a < 3; ++a) dof[n][a] = model.fixed[n][a] ? -1 : count++;
+}
+
+Eigen::MatrixXd DofMap::nodal_directions(const std::vector<int>& nodes,
+                                         const Eigen::Vector3d& direction) const {
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(count, static_cast<Eigen::Index>(nodes.size()));
+  for (size_t j = 0; j < nodes.size(); ++j)
+    for (int a = 0; a < 3; ++a) {
+      int d = dof.at(nodes[j])[a];
+      if (d >= 0) L(d, static_cast<Eigen::Index>(j)) = direction[a];
+    }
+  return L;
+}
+
+Eigen::VectorXd given_prestress(const Model& model) {
+  Eigen::VectorXd t(model.elements.size());
+  for (size_t e = 0; e < model.elements.size(); ++e) t[e] = model.elements[e].prestress;
+  return t;
+}
+
+double element_length(const Model& model, int e) {
+  const auto& path = model.elements.at(e).path;
+  double L = 0.0;
+  for (size_t s = 1; s < path.size(); ++s)
+    L += (model.nodes[path[s]].xyz - model.nodes[path[s - 1]].xyz).norm();
+  return L;
+}
+
+namespace {
+
+// Gradient of the element's total length over all 3N node coordinates,
+// accumulated segment by segment (Table 1, step 2: the elongation of a
+// cluster is the sum of its segments' elongations).
+template <typename Visit>
+void for_each_segment(const Model& model, const Element& el, Visit&& visit) {
+  for (size_t s = 1; s < el.path.size(); ++s) {
+    int a = el.path[s - 1], b = el.path[s];
+    Eigen::Vector3d d = model.nodes[b].xyz - model.nodes[a].xyz;
+    double l = d.norm();
+    visit(a, b, Eigen::Vector3d(d / l), l);
+  }
+}
+
+// Axial stiffness EA / l0 of the whole element, l0 its rest length.
+double axial_stiffness(const Model& model, int e, double t) {
+  const Element& el = model.elements[e];
+  double EA = model.materials[el.material].E * el.area;
+  double L = element_length(model, e);
+  double strain = t / EA;  // eq. Table 1 step 3: eps0 = q / (E A)
+  if (strain <= -1.0) throw std::invalid_argument(el.label + ": prestress exceeds the member's axial capacity E A");
+  double L0 = L / (1.0 + strain);
+  return EA / L0;
+}
+
+}  // namespace
+
+Eigen::VectorXd lumped_mass(const Model& model, const DofMap& dofs) {
+  std::vector<double> node_mass = model.point_mass;
+  for (const auto& el : model.elements) {
+    double rhoA = model.materials[el.material].density * el.area;
+    for_each_segment(model, el, [&](int a, int b, const Eigen::Vector3d&, double l) {
+      node_mass[a] += 0.5 * rhoA * l;
+      node_mass[b] += 0.5 * rhoA * l;
+    });
+  }
+  Eigen::VectorXd m(dofs.count);
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    for (int a = 0; a < 3; ++a)
+      if (dofs.dof[n][a] >= 0) m[dofs.dof[n][a]] = node_mass[n];
+  return m;
+}
+
+Eigen::MatrixXd equilibrium_matrix_full(const Model& model) {
+  const Eigen::Index N = static_cast<Eigen::Index>(model.nodes.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * N, static_cast<Eigen::Index>(model.elements.size()));
+  for (size_t e = 0; e < model.elements.size(); ++e)
+    for_each_segment(model, model.elements[e], [&](int a, int b, const Eigen::Vector3d& u, double) {
+      // A unit tension pulls node a towards b and b towards a.
+      A.block<3, 1>(3 * a, static_cast<Eigen::Index>(e)) += u;
+      A.block<3, 1>(3 * b, static_cast<Eigen::Index>(e)) -= u;
+    });
+  return A;
+}
+
+Eigen::MatrixXd equilibrium_matrix(const Model& model, const DofMap& dofs) {
+  Eigen::MatrixXd full = equilibrium_matrix_full(model);
+  Eigen::MatrixXd A(dofs.count, full.cols());
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    for (int a = 0; a < 3; ++a)
+      if (dofs.dof[n][a] >= 0) A.row(dofs.dof[n][a]) = full.row(3 * static_cast<Eigen::Index>(n) + a);
+  return A;
+}
+
+Eigen::MatrixXd material_stiffness(const Model& model, const DofMap& dofs) {
+  return stiffness(model, dofs, given_prestress(model)) -
+         geometric_stiffness(model, dofs, given_prestress(model));
+}
+
+Eigen::MatrixXd geometric_stiffness(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t) {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dofs.count, dofs.count);
+  for (size_t e = 0; e < model.elements.size(); ++e)
+    for_each_segment(model, model.elements[e], [&](int a, int b, const Eigen::Vector3d& u, double l) {
+      // Table 1 step 5: (t / l)(I - e e^T) on [+ -; - +].
+      Eigen::Matrix3d k = (t[static_cast<Eigen::Index>(e)] / l) * (Eigen::Matrix3d::Identity() - u * u.transpose());
+      const int nodes[2] = {a, b};
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+          double sign = i == j ? 1.0 : -1.0;
+          for (int p = 0; p < 3; ++p) {
+            int r = dofs.dof[nodes[i]][p];
+            if (r < 0) continue;
+            for (int q = 0; q < 3; ++q) {
+              int c = dofs.dof[nodes[j]][q];
+              if (c >= 0) K(r, c) += sign * k(p, q);
+            }
+          }
+        }
+    });
+  return K;
+}
+
+Eigen::MatrixXd stiffness(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t) {
+  if (t.size() != static_cast<Eigen::Index>(model.elements.size()))
+    throw std::invalid_argument("prestress vector size does not match the element count");
+  Eigen::MatrixXd K = geometric_stiffness(model, dofs, t);
+  Eigen::VectorXd g(dofs.count);
+  for (size_t e = 0; e < model.elements.size(); ++e) {
+    // Table 1 steps 2-4: one axial stiffness EA / l0_total acting on the
+    // summed elongation, g = d(total length)/dq; a single segment is the bar.
+    g.setZero();
+    for_each_segment(model, model.elements[e], [&](int a, int b, const Eigen::Vector3d& u, double) {
+      for (int p = 0; p < 3; ++p) {
+        if (dofs.dof[a][p] >= 0) g[dofs.dof[a][p]] -= u[p];
+        if (dofs.dof[b][p] >= 0) g[dofs.dof[b][p]] += u[p];
+      }
+    });
+    double k = axial_stiffness(model, static_cast<int>(e), t[static_cast<Eigen::Index>(e)]);
+    K.noalias() += k * g * g.transpose();
+  }
+  return K;
+}
+
+Modes natural_modes(const Eigen::VectorXd& mass, const Eigen::MatrixXd& K) {
+  Eigen::VectorXd s = mass.cwiseSqrt().cwiseInverse();
+  Eigen::MatrixXd Kt = s.asDiagonal() * K * s.asDiagonal();
+  Kt = 0.5 * (Kt + Kt.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Kt);
+  if (eig.info() != Eigen::Success) throw std::runtime_error("eigenvalue solver did not converge");
+  Modes m;
+  m.omega2 = eig.eigenvalues();
+  m.shapes = s.asDiagonal() * eig.eigenvectors();
+  m.frequencies_hz = m.omega2.unaryExpr([](double w2) { return std::sqrt(std::max(w2, 0.0)) / (2.0 * M_PI); });
+  return m;
+}
+
+std::pair<double, double> rayleigh_coefficients(const Model& model, const Eigen::VectorXd& mass,
+                                                const Eigen::MatrixXd& K) {
+  const Damping& d = model.damping;
+  if (d.type == Damping::Type::None) return {0.0, 0.0};
+  if (d.direct) return {d.a0, d.a1};
+  double w1, w2;
+  if (d.by_modes) {
+    Modes m = natural_modes(mass, K);
+    double a = m.omega2[d.modes[0] - 1], b = m.omega2[d.modes[1] - 1];
+    if (!(a > 0.0) || !(b > 0.0))
+      throw std::runtime_error(model.file + ": damping.modes: mode " + std::to_string(a > 0.0 ? d.modes[1] : d.modes[0]) +
+                               " has no positive frequency (the structure is not stable)");
+    w1 = std::sqrt(a);
+    w2 = std::sqrt(b);
+  } else {
+    w1 = 2.0 * M_PI * d.frequencies_hz[0];
+    w2 = 2.0 * M_PI * d.frequencies_hz[1];
+  }
+  // zeta = a0 / (2 w) + a1 w / 2 at both frequencies.
+  return {2.0 * d.ratio * w1 * w2 / (w1 + w2), 2.0 * d.ratio / (w1 + w2)};
+}
+
+Eigen::MatrixXd damping_matrix(const Model& model, const Eigen::VectorXd& mass, const Eigen::MatrixXd& K) {
+  auto [a0, a1] = rayleigh_coefficients(model, mass, K);
+  Eigen::MatrixXd C = a1 * K;
+  C.diagonal() += a0 * mass;
+  return C;
+}
+
+Mechanics::Mechanics(const Model& model) : Mechanics(model, given_prestress(model)) {}
+
+Mechanics::Mechanics(const Model& model, const Eigen::VectorXd& t) : dofs(model), prestress(t) {
+  mass = lumped_mass(model, dofs);
+  K = stiffness(model, dofs, prestress);
+  C = damping_matrix(model, mass, K);
+}
+
+}  // namespace tensegrity

@@ -1,0 +1,587 @@
+// Reads and validates a model file (docs/model-format.md). Every check names
+// the file, the JSON place and the problem; nothing is silently defaulted
+// beyond the documented defaults.
+#include "solver/json_reader.hpp"
+#include "solver/model.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace tensegrity {
+
+double TimeFunction::operator()(double t) const {
+  switch (type) {
+    case Type::Sine: return amplitude * std::sin(omega * t + phase);
+    case Type::Constant: return amplitude;
+    case Type::Step: return t >= t_on ? amplitude : 0.0;
+  }
+  return 0.0;
+}
+
+int Model::node_index(int id) const {
+  auto it = index_of_id.find(id);
+  if (it == index_of_id.end()) throw std::out_of_range("unknown node id " + std::to_string(id));
+  return it->second;
+}
+
+bool Model::is_free_node(int index) const {
+  const auto& f = fixed.at(index);
+  return !(f[0] && f[1] && f[2]);
+}
+
+std::vector<int> Model::free_nodes() const {
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
+    if (is_free_node(i)) out.push_back(i);
+  return out;
+}
+
+int Model::member_count() const {
+  int n = 0;
+  for (const auto& e : elements) n += e.clustered ? 0 : 1;
+  return n;
+}
+
+int Model::clustered_count() const {
+  return static_cast<int>(elements.size()) - member_count();
+}
+
+int Model::segment_count() const {
+  int n = 0;
+  for (const auto& e : elements) n += e.segment_count();
+  return n;
+}
+
+namespace {
+
+using nlohmann::json;
+using J = JsonReader;
+
+class Loader {
+ public:
+  Loader(const std::string& file) : r_(file) {}
+
+  Model load(const json& doc) {
+    r_.object(doc, "(top level)");
+    r_.only_keys(doc, {"format", "version", "name", "description", "provenance", "nodes",
+                       "supports", "point_masses", "materials", "groups", "members",
+                       "clustered_cables", "loads", "analysis", "damping", "control",
+                       "form_finding", "$schema"},
+                 "");
+    std::string format = r_.string(r_.require(doc, "format", ""), "format");
+    if (format != "tensegrity-model") r_.fail("format", "expected \"tensegrity-model\", found \"" + format + "\"");
+    int version = r_.integer(r_.require(doc, "version", ""), "version");
+    if (version != 1) r_.fail("version", "unsupported version " + std::to_string(version) + " (this build reads 1)");
+    m_.file = r_.file();
+    m_.name = r_.string(r_.require(doc, "name", ""), "name");
+    if (doc.contains("description")) m_.description = r_.string(doc["description"], "description");
+    if (doc.contains("provenance")) m_.provenance = r_.object(doc["provenance"], "provenance");
+
+    nodes(r_.require(doc, "nodes", ""));
+    if (doc.contains("supports")) supports(doc["supports"]);
+    m_.point_mass.assign(m_.nodes.size(), 0.0);
+    if (doc.contains("point_masses")) point_masses(doc["point_masses"]);
+    materials(r_.require(doc, "materials", ""));
+    if (doc.contains("groups")) groups(doc["groups"]);
+    if (!doc.contains("members") && !doc.contains("clustered_cables"))
+      r_.fail("(top level)", "missing required field \"members\" (a model needs members or clustered_cables)");
+    if (doc.contains("members")) members(doc["members"]);
+    if (doc.contains("clustered_cables")) clustered(doc["clustered_cables"]);
+    if (m_.elements.empty()) r_.fail("members", "the model has no members");
+    check_masses();
+    if (doc.contains("loads")) loads(doc["loads"]);
+    if (doc.contains("analysis")) analysis(doc["analysis"]);
+    if (doc.contains("damping")) damping(doc["damping"]);
+    control(doc.contains("control") ? doc["control"] : json::object());
+    if (doc.contains("form_finding")) form_finding(doc["form_finding"]);
+    return std::move(m_);
+  }
+
+ private:
+  JsonReader r_;
+  Model m_;
+  std::map<std::string, int> material_index_;
+  std::map<std::pair<int, int>, std::string> segment_owner_;
+  std::map<std::string, std::string> group_place_;
+  double length_scale_ = 1.0;
+
+  int node_ref(const json& j, const std::string& place) {
+    int id = r_.integer(j, place);
+    auto it = m_.index_of_id.find(id);
+    if (it == m_.index_of_id.end()) r_.fail(place, "unknown node id " + std::to_string(id));
+    return it->second;
+  }
+
+  int free_node_ref(const json& j, const std::string& place, const char* role) {
+    int n = node_ref(j, place);
+    if (!m_.is_free_node(n))
+      r_.fail(place, "node " + std::to_string(m_.nodes[n].id) + " is fixed and cannot be " + role);
+    return n;
+  }
+
+  std::vector<int> node_list(const json& j, const std::string& place, const char* role) {
+    if (j.is_string()) {
+      if (j.get<std::string>() != "free") r_.fail(place, "expected \"free\" or an array of node ids");
+      return m_.free_nodes();
+    }
+    r_.array(j, place);
+    std::vector<int> out;
+    std::set<int> seen;
+    for (size_t i = 0; i < j.size(); ++i) {
+      int n = free_node_ref(j[i], J::item(place, i), role);
+      if (!seen.insert(n).second)
+        r_.fail(J::item(place, i), "node " + std::to_string(m_.nodes[n].id) + " is listed twice");
+      out.push_back(n);
+    }
+    return out;
+  }
+
+  void nodes(const json& j) {
+    r_.array(j, "nodes");
+    if (j.size() < 2) r_.fail("nodes", "a model needs at least 2 nodes");
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("nodes", i);
+      const json& n = r_.object(j[i], place);
+      r_.only_keys(n, {"id", "xyz"}, place);
+      Node node;
+      node.id = r_.integer(r_.require(n, "id", place), J::child(place, "id"));
+      node.xyz = r_.vec3(r_.require(n, "xyz", place), J::child(place, "xyz"));
+      if (!m_.index_of_id.emplace(node.id, static_cast<int>(m_.nodes.size())).second)
+        r_.fail(J::child(place, "id"), "duplicate node id " + std::to_string(node.id));
+      lo = lo.cwiseMin(node.xyz);
+      hi = hi.cwiseMax(node.xyz);
+      m_.nodes.push_back(node);
+    }
+    length_scale_ = std::max((hi - lo).norm(), 1e-300);
+    m_.fixed.assign(m_.nodes.size(), {false, false, false});
+  }
+
+  void supports(const json& j) {
+    r_.array(j, "supports");
+    std::map<int, std::string> seen;
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("supports", i);
+      const json& s = r_.object(j[i], place);
+      r_.only_keys(s, {"node", "fixed"}, place);
+      int n = node_ref(r_.require(s, "node", place), J::child(place, "node"));
+      if (!seen.emplace(n, place).second)
+        r_.fail(J::child(place, "node"), "node " + std::to_string(m_.nodes[n].id) +
+                                             " already has a support at " + seen[n]);
+      const json& f = r_.require(s, "fixed", place);
+      std::string fp = J::child(place, "fixed");
+      if (f.is_string()) {
+        if (f.get<std::string>() != "all") r_.fail(fp, "expected \"all\" or an array of \"x\", \"y\", \"z\"");
+        m_.fixed[n] = {true, true, true};
+        continue;
+      }
+      r_.array(f, fp);
+      if (f.empty()) r_.fail(fp, "a support must fix at least one axis");
+      for (size_t k = 0; k < f.size(); ++k) {
+        std::string a = r_.string(f[k], J::item(fp, k));
+        int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+        if (axis < 0) r_.fail(J::item(fp, k), "unknown axis \"" + a + "\" (expected x, y or z)");
+        if (m_.fixed[n][axis]) r_.fail(J::item(fp, k), "axis \"" + a + "\" is listed twice");
+        m_.fixed[n][axis] = true;
+      }
+    }
+  }
+
+  void point_masses(const json& j) {
+    r_.array(j, "point_masses");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("point_masses", i);
+      const json& p = r_.object(j[i], place);
+      r_.only_keys(p, {"node", "mass"}, place);
+      int n = node_ref(r_.require(p, "node", place), J::child(place, "node"));
+      m_.point_mass[n] += r_.non_negative(r_.require(p, "mass", place), J::child(place, "mass"));
+    }
+  }
+
+  void materials(const json& j) {
+    r_.array(j, "materials");
+    if (j.empty()) r_.fail("materials", "at least one material is required");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("materials", i);
+      const json& mj = r_.object(j[i], place);
+      r_.only_keys(mj, {"name", "E", "density", "description"}, place);
+      Material mat;
+      mat.name = r_.string(r_.require(mj, "name", place), J::child(place, "name"));
+      mat.E = r_.positive(r_.require(mj, "E", place), J::child(place, "E"));
+      mat.density = r_.non_negative(r_.require(mj, "density", place), J::child(place, "density"));
+      if (!material_index_.emplace(mat.name, static_cast<int>(m_.materials.size())).second)
+        r_.fail(J::child(place, "name"), "duplicate material name \"" + mat.name + "\"");
+      m_.materials.push_back(mat);
+    }
+  }
+
+  void groups(const json& j) {
+    r_.array(j, "groups");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("groups", i);
+      const json& g = r_.object(j[i], place);
+      r_.only_keys(g, {"name", "prestress", "description"}, place);
+      std::string name = r_.string(r_.require(g, "name", place), J::child(place, "name"));
+      if (!group_place_.emplace(name, place).second)
+        r_.fail(J::child(place, "name"), "duplicate group name \"" + name + "\"");
+      if (g.contains("prestress"))
+        m_.group_prestress[name] = r_.number(g["prestress"], J::child(place, "prestress"));
+    }
+  }
+
+  // Common fields of members and clustered cables.
+  void element_fields(const json& e, const std::string& place, Element& el) {
+    el.area = r_.positive(r_.require(e, "area", place), J::child(place, "area"));
+    std::string mat = r_.string(r_.require(e, "material", place), J::child(place, "material"));
+    auto it = material_index_.find(mat);
+    if (it == material_index_.end()) r_.fail(J::child(place, "material"), "unknown material \"" + mat + "\"");
+    el.material = it->second;
+    if (e.contains("name")) el.name = r_.string(e["name"], J::child(place, "name"));
+    if (e.contains("group")) {
+      el.group = r_.string(e["group"], J::child(place, "group"));
+      if (!group_place_.count(el.group)) r_.fail(J::child(place, "group"), "unknown group \"" + el.group + "\"");
+    }
+    if (e.contains("prestress")) {
+      el.prestress = r_.number(e["prestress"], J::child(place, "prestress"));
+    } else if (!el.group.empty() && m_.group_prestress.count(el.group)) {
+      el.prestress = m_.group_prestress[el.group];
+    } else {
+      r_.fail(place, "missing required field \"prestress\" (and its group gives none)");
+    }
+    if (el.kind == MemberKind::Cable && el.prestress < 0.0) {
+      std::ostringstream os;
+      os << "cable given compression (prestress " << el.prestress << " N; cables carry tension only)";
+      r_.fail(J::child(place, e.contains("prestress") ? "prestress" : "group"), os.str());
+    }
+  }
+
+  void add_segment(int a, int b, const std::string& place, const std::string& owner) {
+    if (a == b) r_.fail(place, "both ends are node " + std::to_string(m_.nodes[a].id));
+    double len = (m_.nodes[a].xyz - m_.nodes[b].xyz).norm();
+    if (len <= 1e-9 * length_scale_)
+      r_.fail(place, "zero-length segment between nodes " + std::to_string(m_.nodes[a].id) + " and " +
+                         std::to_string(m_.nodes[b].id));
+    auto key = std::minmax(a, b);
+    auto [it, inserted] = segment_owner_.emplace(key, owner);
+    if (!inserted)
+      r_.fail(place, "nodes " + std::to_string(m_.nodes[a].id) + "-" + std::to_string(m_.nodes[b].id) +
+                         " are already connected by " + it->second);
+  }
+
+  void members(const json& j) {
+    r_.array(j, "members");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("members", i);
+      const json& e = r_.object(j[i], place);
+      r_.only_keys(e, {"nodes", "type", "area", "material", "prestress", "group", "name"}, place);
+      Element el;
+      el.label = place;
+      std::string type = r_.string(r_.require(e, "type", place), J::child(place, "type"));
+      if (type == "strut") el.kind = MemberKind::Strut;
+      else if (type == "cable") el.kind = MemberKind::Cable;
+      else r_.fail(J::child(place, "type"), "expected \"strut\" or \"cable\", found \"" + type + "\"");
+      const json& nj = r_.require(e, "nodes", place);
+      std::string np = J::child(place, "nodes");
+      if (!nj.is_array() || nj.size() != 2) r_.fail(np, "expected an array of 2 node ids");
+      int a = node_ref(nj[0], J::item(np, 0));
+      int b = node_ref(nj[1], J::item(np, 1));
+      if (a == b) r_.fail(J::item(np, 1), "member connects node " + std::to_string(m_.nodes[a].id) + " to itself");
+      add_segment(a, b, place, place);
+      el.path = {a, b};
+      element_fields(e, place, el);
+      m_.elements.push_back(el);
+    }
+  }
+
+  void clustered(const json& j) {
+    r_.array(j, "clustered_cables");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("clustered_cables", i);
+      const json& e = r_.object(j[i], place);
+      r_.only_keys(e, {"path", "segments", "area", "material", "prestress", "group", "name"}, place);
+      Element el;
+      el.label = place;
+      el.kind = MemberKind::Cable;
+      el.clustered = true;
+      if (e.contains("path") == e.contains("segments"))
+        r_.fail(place, "give exactly one of \"path\" (node ids over the pulleys) or \"segments\"");
+      if (e.contains("path")) {
+        std::string pp = J::child(place, "path");
+        const json& p = r_.array(e["path"], pp);
+        if (p.size() < 2) r_.fail(pp, "a clustered cable path needs at least 2 nodes");
+        for (size_t k = 0; k < p.size(); ++k) el.path.push_back(node_ref(p[k], J::item(pp, k)));
+        for (size_t k = 1; k < p.size(); ++k)
+          add_segment(el.path[k - 1], el.path[k], J::item(pp, k), place);
+      } else {
+        std::string sp = J::child(place, "segments");
+        const json& s = r_.array(e["segments"], sp);
+        if (s.empty()) r_.fail(sp, "a clustered cable needs at least 1 segment");
+        for (size_t k = 0; k < s.size(); ++k) {
+          std::string kp = J::item(sp, k);
+          if (!s[k].is_array() || s[k].size() != 2) r_.fail(kp, "expected an array of 2 node ids");
+          int a = node_ref(s[k][0], J::item(kp, 0));
+          int b = node_ref(s[k][1], J::item(kp, 1));
+          if (k == 0) {
+            el.path.push_back(a);
+          } else if (a != el.path.back()) {
+            r_.fail(J::item(kp, 0), "clustered path is not connected: segment starts at node " +
+                                        std::to_string(m_.nodes[a].id) + " but the previous one ends at node " +
+                                        std::to_string(m_.nodes[el.path.back()].id));
+          }
+          add_segment(a, b, kp, place);
+          el.path.push_back(b);
+        }
+      }
+      element_fields(e, place, el);
+      m_.elements.push_back(el);
+    }
+  }
+
+  void check_masses() {
+    std::vector<double> mass = m_.point_mass;
+    std::vector<int> touched(m_.nodes.size(), 0);
+    for (const auto& el : m_.elements) {
+      for (int s = 0; s + 1 < static_cast<int>(el.path.size()); ++s) {
+        int a = el.path[s], b = el.path[s + 1];
+        double half = 0.5 * m_.materials[el.material].density * el.area *
+                      (m_.nodes[a].xyz - m_.nodes[b].xyz).norm();
+        mass[a] += half;
+        mass[b] += half;
+        touched[a] = touched[b] = 1;
+      }
+    }
+    for (size_t i = 0; i < m_.nodes.size(); ++i) {
+      if (!m_.is_free_node(static_cast<int>(i))) continue;
+      std::string id = std::to_string(m_.nodes[i].id);
+      if (!touched[i]) r_.fail(J::item("nodes", i), "node " + id + " has free DOFs but no member connects it");
+      if (!(mass[i] > 0.0))
+        r_.fail(J::item("nodes", i), "node " + id + " has free DOFs but no mass (members of zero density and no point mass)");
+    }
+  }
+
+  TimeFunction time_function(const json& j, const std::string& place) {
+    r_.object(j, place);
+    TimeFunction f;
+    std::string type = r_.string(r_.require(j, "type", place), J::child(place, "type"));
+    if (type == "sine") {
+      r_.only_keys(j, {"type", "amplitude", "omega", "phase"}, place);
+      f.type = TimeFunction::Type::Sine;
+      f.amplitude = r_.number(r_.require(j, "amplitude", place), J::child(place, "amplitude"));
+      f.omega = r_.number(r_.require(j, "omega", place), J::child(place, "omega"));
+      f.phase = j.contains("phase") ? r_.number(j["phase"], J::child(place, "phase")) : 0.0;
+    } else if (type == "constant") {
+      r_.only_keys(j, {"type", "value"}, place);
+      f.type = TimeFunction::Type::Constant;
+      f.amplitude = r_.number(r_.require(j, "value", place), J::child(place, "value"));
+    } else if (type == "step") {
+      r_.only_keys(j, {"type", "value", "t_on"}, place);
+      f.type = TimeFunction::Type::Step;
+      f.amplitude = r_.number(r_.require(j, "value", place), J::child(place, "value"));
+      f.t_on = j.contains("t_on") ? r_.number(j["t_on"], J::child(place, "t_on")) : 0.0;
+    } else {
+      r_.fail(J::child(place, "type"), "unknown time function \"" + type + "\" (expected sine, constant or step)");
+    }
+    return f;
+  }
+
+  void loads(const json& j) {
+    r_.array(j, "loads");
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string place = J::item("loads", i);
+      const json& l = r_.object(j[i], place);
+      r_.only_keys(l, {"nodes", "direction", "function", "description"}, place);
+      Load load;
+      load.nodes = node_list(r_.require(l, "nodes", place), J::child(place, "nodes"), "loaded");
+      load.direction = r_.unit_vec3(r_.require(l, "direction", place), J::child(place, "direction"));
+      load.function = time_function(r_.require(l, "function", place), J::child(place, "function"));
+      m_.loads.push_back(load);
+    }
+  }
+
+  void analysis(const json& j) {
+    r_.object(j, "analysis");
+    r_.only_keys(j, {"time_step", "end_time", "gravity", "newmark"}, "analysis");
+    auto& a = m_.analysis;
+    if (j.contains("time_step")) a.time_step = r_.positive(j["time_step"], "analysis.time_step");
+    if (j.contains("end_time")) a.end_time = r_.positive(j["end_time"], "analysis.end_time");
+    if (a.end_time < a.time_step) r_.fail("analysis.end_time", "end_time is shorter than one time step");
+    if (a.end_time / a.time_step > 1e7) r_.fail("analysis", "more than 10 million time steps");
+    if (j.contains("gravity")) {
+      const json& g = j["gravity"];
+      if (g.is_boolean()) a.gravity = g.get<bool>();
+      else { a.gravity = true; a.gravity_vector = r_.vec3(g, "analysis.gravity"); }
+    }
+    if (j.contains("newmark")) {
+      const json& n = r_.object(j["newmark"], "analysis.newmark");
+      r_.only_keys(n, {"alpha", "delta"}, "analysis.newmark");
+      if (n.contains("alpha")) a.newmark_alpha = r_.positive(n["alpha"], "analysis.newmark.alpha");
+      if (n.contains("delta")) a.newmark_delta = r_.positive(n["delta"], "analysis.newmark.delta");
+      if (a.newmark_delta < 0.5)
+        r_.fail("analysis.newmark.delta", "delta below 0.5 gives negative numerical damping (unstable)");
+    }
+  }
+
+  void damping(const json& j) {
+    r_.object(j, "damping");
+    auto& d = m_.damping;
+    std::string type = r_.string(r_.require(j, "type", "damping"), "damping.type");
+    if (type == "none") {
+      r_.only_keys(j, {"type"}, "damping");
+      d.type = Damping::Type::None;
+      return;
+    }
+    if (type != "rayleigh") r_.fail("damping.type", "expected \"none\" or \"rayleigh\", found \"" + type + "\"");
+    d.type = Damping::Type::Rayleigh;
+    r_.only_keys(j, {"type", "ratio", "frequencies_hz", "modes", "a0", "a1"}, "damping");
+    if (j.contains("a0") || j.contains("a1")) {
+      if (j.contains("ratio") || j.contains("frequencies_hz") || j.contains("modes"))
+        r_.fail("damping", "give either a0/a1 or a ratio with frequencies_hz or modes, not both");
+      d.direct = true;
+      d.a0 = j.contains("a0") ? r_.non_negative(j["a0"], "damping.a0") : 0.0;
+      d.a1 = j.contains("a1") ? r_.non_negative(j["a1"], "damping.a1") : 0.0;
+      return;
+    }
+    d.ratio = r_.non_negative(r_.require(j, "ratio", "damping"), "damping.ratio");
+    if (d.ratio >= 1.0) r_.fail("damping.ratio", "a damping ratio of 1 or more is not structural damping");
+    if (j.contains("frequencies_hz") == j.contains("modes"))
+      r_.fail("damping", "give exactly one of \"frequencies_hz\" or \"modes\"");
+    if (j.contains("frequencies_hz")) {
+      const json& f = j["frequencies_hz"];
+      if (!f.is_array() || f.size() != 2) r_.fail("damping.frequencies_hz", "expected an array of 2 frequencies");
+      for (int k = 0; k < 2; ++k) d.frequencies_hz[k] = r_.positive(f[k], J::item("damping.frequencies_hz", k));
+      if (d.frequencies_hz[0] == d.frequencies_hz[1])
+        r_.fail("damping.frequencies_hz", "the two frequencies must differ");
+    } else {
+      const json& f = j["modes"];
+      if (!f.is_array() || f.size() != 2) r_.fail("damping.modes", "expected an array of 2 mode numbers");
+      int free_dofs = 0;
+      for (size_t n = 0; n < m_.nodes.size(); ++n)
+        for (int a = 0; a < 3; ++a) free_dofs += m_.fixed[n][a] ? 0 : 1;
+      for (int k = 0; k < 2; ++k) {
+        d.modes[k] = r_.integer(f[k], J::item("damping.modes", k));
+        if (d.modes[k] < 1 || d.modes[k] > free_dofs)
+          r_.fail(J::item("damping.modes", k), "mode number must be between 1 and " + std::to_string(free_dofs));
+      }
+      if (d.modes[0] == d.modes[1]) r_.fail("damping.modes", "the two modes must differ");
+      d.by_modes = true;
+    }
+  }
+
+  void control(const json& j) {
+    const std::string P = "control";
+    r_.object(j, P);
+    r_.only_keys(j, {"candidate_nodes", "actuators", "actuator_direction", "observed_nodes",
+                     "observed_direction", "Q", "R", "prediction_horizon", "control_horizon",
+                     "saturation", "objective"},
+                 P);
+    auto& c = m_.control;
+    Eigen::Vector3d load_dir = m_.loads.empty() ? Eigen::Vector3d::UnitZ() : m_.loads[0].direction;
+    c.actuator_direction = j.contains("actuator_direction")
+                               ? r_.unit_vec3(j["actuator_direction"], "control.actuator_direction")
+                               : load_dir;
+    c.observed_direction = j.contains("observed_direction")
+                               ? r_.unit_vec3(j["observed_direction"], "control.observed_direction")
+                               : load_dir;
+    c.candidate_nodes = j.contains("candidate_nodes")
+                            ? node_list(j["candidate_nodes"], "control.candidate_nodes", "an actuator candidate")
+                            : m_.free_nodes();
+    c.observed_nodes = j.contains("observed_nodes")
+                           ? node_list(j["observed_nodes"], "control.observed_nodes", "observed")
+                           : m_.free_nodes();
+    if (j.contains("actuators")) {
+      c.default_actuators = node_list(j["actuators"], "control.actuators", "an actuator");
+      for (size_t i = 0; i < c.default_actuators.size(); ++i) {
+        int n = c.default_actuators[i];
+        Eigen::Vector3d d = c.actuator_direction;
+        double free_part = 0.0;
+        for (int a = 0; a < 3; ++a) free_part += m_.fixed[n][a] ? 0.0 : d[a] * d[a];
+        if (free_part < 1e-12)
+          r_.fail(J::item("control.actuators", i), "node " + std::to_string(m_.nodes[n].id) +
+                                                     " cannot move along the actuator direction");
+      }
+    }
+    if (j.contains("Q")) c.Q = r_.non_negative(j["Q"], "control.Q");
+    if (j.contains("R")) c.R = r_.positive(j["R"], "control.R");
+    if (j.contains("prediction_horizon")) {
+      c.prediction_horizon = r_.integer(j["prediction_horizon"], "control.prediction_horizon");
+      if (c.prediction_horizon < 1) r_.fail("control.prediction_horizon", "must be a positive number of steps");
+    }
+    c.control_horizon = c.prediction_horizon;
+    if (j.contains("control_horizon")) {
+      c.control_horizon = r_.integer(j["control_horizon"], "control.control_horizon");
+      if (c.control_horizon < 1) r_.fail("control.control_horizon", "must be a positive number of steps");
+      if (c.control_horizon > c.prediction_horizon)
+        r_.fail("control.control_horizon", "must not exceed the prediction horizon");
+    }
+    if (j.contains("saturation") && !j["saturation"].is_null())
+      c.saturation_N = r_.positive(j["saturation"], "control.saturation");
+    if (j.contains("objective")) {
+      const json& o = r_.object(j["objective"], "control.objective");
+      r_.only_keys(o, {"alpha", "beta"}, "control.objective");
+      if (o.contains("alpha")) c.alpha = r_.non_negative(o["alpha"], "control.objective.alpha");
+      if (o.contains("beta")) c.beta = r_.non_negative(o["beta"], "control.objective.beta");
+    }
+  }
+
+  void form_finding(const json& j) {
+    r_.object(j, "form_finding");
+    r_.only_keys(j, {"hold"}, "form_finding");
+    if (!j.contains("hold")) return;
+    const json& h = r_.array(j["hold"], "form_finding.hold");
+    for (size_t i = 0; i < h.size(); ++i) {
+      std::string place = J::item("form_finding.hold", i);
+      const json& e = r_.object(h[i], place);
+      r_.only_keys(e, {"node", "axes"}, place);
+      int n = node_ref(r_.require(e, "node", place), J::child(place, "node"));
+      const json& axes = r_.array(r_.require(e, "axes", place), J::child(place, "axes"));
+      for (size_t k = 0; k < axes.size(); ++k) {
+        std::string a = r_.string(axes[k], J::item(J::child(place, "axes"), k));
+        int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+        if (axis < 0) r_.fail(J::item(J::child(place, "axes"), k), "unknown axis \"" + a + "\"");
+        m_.form_finding.held.emplace_back(n, axis);
+      }
+    }
+  }
+};
+
+std::pair<int, int> line_column(const std::string& text, size_t byte) {
+  int line = 1, col = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+  }
+  return {line, col};
+}
+
+}  // namespace
+
+Model parse_model(const std::string& text, const std::string& file) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
+    std::string what = e.what();
+    auto pos = what.find("syntax error");
+    throw ModelError(file, "line " + std::to_string(line) + " column " + std::to_string(col),
+                     "not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. a number that overflows a double (1e999): no position is known.
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    throw ModelError(file, "(document)", "not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+  }
+  return Loader(file).load(doc);
+}
+
+Model load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path, "", "cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ModelError(path, "", "cannot read the file");
+  return parse_model(ss.str(), path);
+}
+
+}  // namespace tensegrity

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area, so that each area builds and runs on its own.
+# Tests find bundled files through TENSEGRITY_SOURCE_DIR.
+function(tensegrity_test_suite name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    TENSEGRITY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TENSEGRITY_CLI="$<TARGET_FILE:tensegrity>")
+  add_dependencies(${name} tensegrity)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tensegrity_test_suite(solver_tests solver tensegrity_solver)
+tensegrity_test_suite(control_tests control tensegrity_solver)
+tensegrity_test_suite(placement_tests placement tensegrity_solver)
+if(TARGET tensegrity_render)
+  tensegrity_test_suite(render_tests render tensegrity_render tensegrity_solver)
+endif()
+if(TARGET tensegrity_reports)
+  tensegrity_test_suite(report_tests reports tensegrity_reports tensegrity_solver)
+endif()
