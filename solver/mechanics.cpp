@@ -179,6 +179,11 @@ std::pair<double, double> rayleigh_coefficients(const Model& model, const Eigen:
                                " has no positive frequency (the structure is not stable)");
     w1 = std::sqrt(a);
     w2 = std::sqrt(b);
+    if (std::abs(w1 - w2) <= 1e-9 * std::max(w1, w2))
+      throw ModelError(model.file, "damping.modes",
+                       "modes " + std::to_string(d.modes[0]) + " and " + std::to_string(d.modes[1]) +
+                           " have the same frequency; Rayleigh damping would be set at one frequency only "
+                           "(choose modes with distinct frequencies)");
   } else {
     w1 = 2.0 * M_PI * d.frequencies_hz[0];
     w2 = 2.0 * M_PI * d.frequencies_hz[1];

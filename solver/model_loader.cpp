@@ -127,6 +127,7 @@ class Loader {
       return m_.free_nodes();
     }
     r_.array(j, place);
+    if (j.empty()) r_.fail(place, "the node list is empty");
     std::vector<int> out;
     std::set<int> seen;
     for (size_t i = 0; i < j.size(); ++i) {

@@ -190,3 +190,22 @@ TEST(Mechanics, RayleighDampingMeetsRatioAtBothFrequencies) {
     EXPECT_NEAR(phi.dot(mech.C * phi) / (2 * w), 0.03, 1e-9);
   }
 }
+
+TEST(Mechanics, RayleighOnTwoModesOfEqualFrequencyIsRejected) {
+  // The two transverse modes of the two-cable mass have one frequency.
+  Model m = load_model(std::string(TENSEGRITY_SOURCE_DIR) + "/models/two_cable_mass.json");
+  m.damping.type = Damping::Type::Rayleigh;
+  m.damping.ratio = 0.02;
+  m.damping.by_modes = true;
+  m.damping.direct = false;
+  m.damping.modes = {1, 2};
+  try {
+    Mechanics mech(m);
+    ADD_FAILURE() << "accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.place(), "damping.modes");
+    EXPECT_NE(e.problem().find("same frequency"), std::string::npos);
+  }
+  m.damping.modes = {1, 3};
+  EXPECT_NO_THROW(Mechanics{m});
+}

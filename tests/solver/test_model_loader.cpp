@@ -203,3 +203,8 @@ TEST(ModelLoader, CliExitsTwoWithTheMessageOnBadInput) {
   std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find(path + ": members[2].nodes[1]: unknown node id 57"), std::string::npos) << text;
 }
+
+TEST(ModelLoader, EmptyNodeListsAreRejected) {
+  EXPECT_MODEL_ERROR([](json& j) { j["loads"][0]["nodes"] = json::array(); }, "loads[0].nodes", "empty");
+  EXPECT_MODEL_ERROR([](json& j) { j["control"]["observed_nodes"] = json::array(); }, "control.observed_nodes", "empty");
+}
