@@ -33,3 +33,14 @@ if [ "${#missing[@]}" -gt 0 ]; then
 else
   echo "setup: all Debian packages present" >&2
 fi
+
+# Report assets (uPlot, inlined into reports) and the browser test driver
+# (playwright-core, which drives Debian's chromium) from the npm registry,
+# exactly as package-lock.json pins them.
+cd "$(dirname "$0")/.."
+if [ -f package-lock.json ]; then
+  if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+    echo "setup: npm ci" >&2
+    npm ci --no-audit --no-fund --loglevel=error >/dev/null
+  fi
+fi
