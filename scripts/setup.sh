@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
-  libosmesa6-dev libgl-dev libegl-dev mesa-common-dev
+  libosmesa6-dev libgl-dev libegl-dev mesa-common-dev zlib1g-dev fonts-dejavu-core
   libimgui-dev libstb-dev
   nodejs chromium
 )

@@ -513,8 +513,9 @@ class Loader {
     if (j.contains("control_horizon")) {
       c.control_horizon = r_.integer(j["control_horizon"], "control.control_horizon");
       if (c.control_horizon < 1) r_.fail("control.control_horizon", "must be a positive number of steps");
-      if (c.control_horizon > c.prediction_horizon)
-        r_.fail("control.control_horizon", "must not exceed the prediction horizon");
+      // Np + 1 inputs u_0..u_Np is the paper's full eq. 23.
+      if (c.control_horizon > c.prediction_horizon + 1)
+        r_.fail("control.control_horizon", "must not exceed the prediction horizon + 1 (eq. 23's u_0..u_N)");
     }
     if (j.contains("saturation") && !j["saturation"].is_null())
       c.saturation_N = r_.positive(j["saturation"], "control.saturation");

@@ -162,7 +162,7 @@ TEST(ModelLoader, ControlReferencesMustBeFreeNodes) {
   EXPECT_MODEL_ERROR([](json& j) { j["control"]["actuators"] = {2, 3}; }, "control.actuators[1]", "node 3 is fixed");
   EXPECT_MODEL_ERROR([](json& j) { j["control"]["actuators"] = {2, 9}; }, "control.actuators[1]", "unknown node id 9");
   EXPECT_MODEL_ERROR([](json& j) { j["control"]["prediction_horizon"] = 0; }, "control.prediction_horizon", "positive");
-  EXPECT_MODEL_ERROR([](json& j) { j["control"]["control_horizon"] = 20; }, "control.control_horizon", "must not exceed");
+  EXPECT_MODEL_ERROR([](json& j) { j["control"]["control_horizon"] = 12; }, "control.control_horizon", "must not exceed");
 }
 
 TEST(ModelLoader, UnconnectedOrMasslessFreeNode) {
