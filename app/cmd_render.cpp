@@ -1,0 +1,138 @@
+// `tensegrity render MODEL [--result DIR ...] --out FRAMES_DIR ...`: headless
+// PNG frames (and optionally an MP4) of the structure and its motion; with no
+// result, one frame of the prestressed structure at rest (docs/rendering.md).
+#include "app/command.hpp"
+
+#ifdef TENSEGRITY_HAVE_RENDER
+#include "render/render_job.hpp"
+#endif
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace tensegrity::app {
+namespace {
+
+#ifdef TENSEGRITY_HAVE_RENDER
+struct RenderCliOptions {
+  render::RenderJob job;
+  std::string view = "iso", colour = "force", gl = "auto", force_range;
+  double azimuth = NAN, elevation = NAN, scale = NAN, time = NAN;
+  bool no_hud = false, no_ghost = false, no_grid = false, no_axes = false, labels = false;
+  bool ortho = false, perspective = false, quiet = false;
+};
+
+std::pair<double, double> parse_range(const std::string& text) {
+  double lo = 0, hi = 0;
+  char sep = 0;
+  std::istringstream in(text);
+  if (!(in >> lo >> sep >> hi) || (sep != ',' && sep != ':') || !in.eof() || !(hi > lo))
+    throw std::invalid_argument("render: --force-range '" + text + "' must be LO,HI in N with LO < HI");
+  return {lo, hi};
+}
+
+int run_render(RenderCliOptions& o) {
+  auto& job = o.job;
+  auto& a = job.animation;
+  if (a.width <= 0 || a.height <= 0)
+    throw std::invalid_argument("render: --width and --height must be positive (got " + std::to_string(a.width) +
+                                "x" + std::to_string(a.height) + ")");
+  a.view = render::view_preset(o.view);
+  if (o.ortho && o.perspective) throw std::invalid_argument("render: --ortho and --perspective exclude each other");
+  if (o.ortho) a.view.orthographic = true;
+  if (o.perspective) a.view.orthographic = false;
+  if (!std::isnan(o.azimuth)) a.view.azimuth_deg = o.azimuth;
+  if (!std::isnan(o.elevation)) {
+    if (std::abs(o.elevation) > 90.0) throw std::invalid_argument("render: --elevation must lie in [-90, 90]");
+    a.view.elevation_deg = o.elevation;
+  }
+  if (!std::isnan(o.scale)) a.scale = o.scale;
+  if (!std::isnan(o.time)) a.schedule.t_begin = a.schedule.t_end = o.time;
+  if (!(a.schedule.fps > 0.0) || !(a.schedule.speed > 0.0))
+    throw std::invalid_argument("render: --fps and --speed must be positive");
+  if (a.schedule.stride < 0) throw std::invalid_argument("render: --stride must be positive");
+  if (o.colour == "force") a.colour_mode = render::ColourMode::Force;
+  else if (o.colour == "clusters") a.colour_mode = render::ColourMode::Clusters;
+  else throw std::invalid_argument("render: --color '" + o.colour + "' is not force or clusters");
+  if (!o.force_range.empty()) a.force_range = parse_range(o.force_range);
+  a.hud = !o.no_hud;
+  a.ghost = !o.no_ghost;
+  a.grid = !o.no_grid;
+  a.axes = !o.no_axes;
+  a.labels = o.labels;
+  if (job.msaa_samples != 0 && job.msaa_samples != 2 && job.msaa_samples != 4)
+    throw std::invalid_argument("render: --msaa must be 0, 2 or 4");
+  job.backend = render::parse_gl_backend(o.gl);
+  job.progress = !o.quiet;
+
+  render::RenderSummary s = render::run_render_job(job, std::cerr);
+  std::printf("rendered %d frame%s %dx%d to %s (%.2f s, %.1f frames/s)%s\n", s.frames, s.frames == 1 ? "" : "s",
+              a.width, a.height, job.out_dir.c_str(), s.seconds, s.frames / std::max(s.seconds, 1e-9),
+              job.video_path.empty() ? "" : (" and " + job.video_path).c_str());
+  return kExitOk;
+}
+
+RegisterCommand reg(
+    "render", "Headless PNG frames (optionally MP4) of the structure at rest or of simulated cases side by side",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<RenderCliOptions>();
+      auto& j = o->job;
+      auto& a = j.animation;
+      sub.add_option("MODEL", j.model_path, "Model file (JSON)")->required();
+      sub.add_option("--result", j.result_dirs,
+                     "Result directory of `tensegrity simulate`; several are drawn side by side")
+          ->expected(1, 16);
+      sub.add_option("--out", j.out_dir, "Directory for frame_000000.png, ...")->required();
+      sub.add_option("--width", a.width, "Frame width in pixels")->capture_default_str();
+      sub.add_option("--height", a.height, "Frame height in pixels")->capture_default_str();
+      sub.add_option("--fps", a.schedule.fps, "Frames per second of the sequence")->capture_default_str();
+      sub.add_option("--speed", a.schedule.speed, "Simulated seconds per second of video")->capture_default_str();
+      sub.add_option("--stride", a.schedule.stride, "One frame every N integration steps (instead of --fps/--speed)");
+      sub.add_option("--begin", a.schedule.t_begin, "First frame time, s");
+      sub.add_option("--end", a.schedule.t_end, "Last frame time, s (default: end of the history)");
+      sub.add_option("--time", o->time, "A single frame at this time, s");
+      sub.add_option("--view", o->view, "iso | front | side | top")->capture_default_str();
+      sub.add_option("--azimuth", o->azimuth, "Eye azimuth, degrees from +x towards +y");
+      sub.add_option("--elevation", o->elevation, "Eye elevation, degrees above the x-y plane");
+      sub.add_flag("--ortho", o->ortho, "Orthographic projection (default for front, side, top)");
+      sub.add_flag("--perspective", o->perspective, "Perspective projection (default for iso)");
+      sub.add_option("--scale", o->scale, "Displacement scale factor (default: automatic)");
+      sub.add_option("--color,--colour", o->colour,
+                     "force: cables by force, clusters marked at pulleys | clusters: clustered cables in their own colours")
+          ->capture_default_str();
+      sub.add_option("--force-range", o->force_range, "Colour bar range LO,HI in N (default: over the histories)");
+      sub.add_option("--node", a.observed_node_id, "Node whose displacement is plotted (default: the one moving most)");
+      sub.add_option("--thickness", a.thickness, "Multiplies every member and node radius")->capture_default_str();
+      sub.add_flag("--no-hud", o->no_hud, "No title, plots, colour bar or legend");
+      sub.add_flag("--no-ghost", o->no_ghost, "No faint undeformed shape");
+      sub.add_flag("--no-grid", o->no_grid, "No ground grid");
+      sub.add_flag("--no-axes", o->no_axes, "No axes triad");
+      sub.add_flag("--labels", o->labels, "Node numbers");
+      sub.add_option("--msaa", j.msaa_samples, "Multisampling 0, 2 or 4 on top of the analytic anti-aliasing")
+          ->capture_default_str();
+      sub.add_option("--gl", o->gl, "OpenGL context: auto | osmesa | egl")->capture_default_str();
+      sub.add_option("--video", j.video_path, "Also write an MP4 (needs ffmpeg)");
+      sub.add_option("--png-level", j.png.compression_level, "PNG zlib level 0-9")->capture_default_str();
+      sub.add_flag("--quiet", o->quiet, "No progress on stderr");
+      return [o] { return run_render(*o); };
+    },
+    50);
+#else
+RegisterCommand reg(
+    "render", "Headless frames (this build has no renderer)",
+    [](CLI::App& sub) -> std::function<int()> {
+      sub.allow_extras();
+      return [] {
+        std::fprintf(stderr, "error: this tensegrity was built without the renderer (TENSEGRITY_BUILD_RENDER=OFF)\n");
+        return kExitCheckFailed;
+      };
+    },
+    50);
+#endif
+
+}  // namespace
+}  // namespace tensegrity::app

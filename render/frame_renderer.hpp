@@ -1,0 +1,58 @@
+// The drawing machine for one frame size: a headless GL context, the frame's
+// framebuffer objects (optionally 4x MSAA), the capsule shader and a Dear
+// ImGui context whose draw lists form the overlay. The overlay is drawn after
+// the MSAA resolve, straight into the final image.
+#pragma once
+
+#include "render/camera.hpp"
+#include "render/colormap.hpp"
+#include "render/gl_context.hpp"
+#include "render/image.hpp"
+#include "render/scene.hpp"
+
+#include <memory>
+#include <string>
+
+struct ImDrawList;
+struct ImFont;
+
+namespace tensegrity::render {
+
+struct FrameSettings {
+  int width = 1280, height = 720;
+  int msaa_samples = 0;          // 0: analytic anti-aliasing only; 2 or 4: also MSAA
+  GlBackend backend = GlBackend::Auto;
+  float font_px = 0.0f;          // 0: scaled with the frame height
+};
+
+// Overlay font size for a frame height (17 px at 720 lines, at least 11).
+float overlay_font_px(int frame_height);
+
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(const FrameSettings& settings);  // throws std::runtime_error / invalid_argument
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  const FrameSettings& settings() const;
+  std::string gl_description() const;
+  // Name of the overlay font file, or "Dear ImGui built-in" when none was found.
+  std::string font_name() const;
+
+  void begin_frame(const Rgb& background);
+  // One panel: its camera's viewport is the panel's pixel rectangle.
+  void draw_scene(const Camera& camera, const SceneGeometry& geometry);
+  // Overlay draw list of the current frame (frame pixels, top-left origin).
+  ImDrawList* overlay();
+  ImFont* font(bool bold = false) const;
+  float font_px() const;
+  // Resolves, draws the overlay, reads the frame back (rows top to bottom).
+  void end_frame(Image& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tensegrity::render

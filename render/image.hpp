@@ -1,0 +1,38 @@
+// An 8-bit RGB image, rows top to bottom, and its PNG encoding/decoding
+// (stb_image_write / stb_image, compiled optimized in image_io.cpp).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tensegrity::render {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(w) * h * 3, 0) {}
+  std::uint8_t* pixel(int x, int y) { return rgb.data() + (static_cast<size_t>(y) * width + x) * 3; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return rgb.data() + (static_cast<size_t>(y) * width + x) * 3;
+  }
+};
+
+// PNG encoder settings. stb's default searches all five row filters per row,
+// which costs far more than drawing a frame; one fixed filter and a low zlib
+// level are several times faster for a few per cent more bytes
+// (bench_render's BM_EncodePng, docs/performance.md).
+struct PngOptions {
+  int filter = 0;             // 0 none, 1 sub, 2 up, 3 average, 4 Paeth, -1: stb's per-row search
+  int compression_level = 1;  // zlib level 0-9
+};
+
+std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options = {});
+// Writes to `path` through a temporary file and a rename: never half-written.
+// Throws std::runtime_error naming the file.
+void write_png(const std::string& path, const Image& image, const PngOptions& options = {});
+// Throws std::runtime_error naming the file.
+Image read_png(const std::string& path);
+
+}  // namespace tensegrity::render

@@ -1,0 +1,62 @@
+// Overlay drawing on Dear ImGui draw lists (anti-aliased 2D): engineering
+// symbols placed at projected nodes (supports, actuator arrows, rings), the
+// axes triad, time plots, the colour bar and legend entries.
+#pragma once
+
+#include "render/camera.hpp"
+#include "render/colormap.hpp"
+
+#include <imgui.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tensegrity::render {
+
+struct OverlayStyle {
+  ImFont* regular = nullptr;
+  ImFont* bold = nullptr;
+  float font_px = 13.0f;
+  float unit = 1.0f;  // pixels per layout unit (frame height / 720)
+};
+
+struct Rect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+};
+
+void draw_text(ImDrawList* dl, const OverlayStyle& s, ImVec2 at, unsigned colour, const std::string& text,
+               bool bold = false, float scale = 1.0f);
+ImVec2 text_size(const OverlayStyle& s, const std::string& text, bool bold = false, float scale = 1.0f);
+
+// Support symbol under a node: filled triangle when every axis is fixed,
+// outlined when only some are; hatched ground line beneath.
+void draw_support(ImDrawList* dl, ImVec2 node, float size, bool fully_fixed, unsigned colour);
+// Arrow from `from` to `to`; no head when shorter than the head itself.
+void draw_arrow(ImDrawList* dl, ImVec2 from, ImVec2 to, float thickness, unsigned colour);
+// x, y, z of the world as the camera sees them, at `origin`.
+void draw_axes_triad(ImDrawList* dl, const Camera& camera, ImVec2 origin, float length, const OverlayStyle& s);
+
+struct PlotSeries {
+  const std::vector<double>* t = nullptr;  // shared time axis
+  std::vector<double> y;
+  unsigned colour = 0xff000000;
+  std::string label;
+};
+struct PlotSpec {
+  Rect rect;
+  std::string title;
+  NiceRange x, y;
+  double t_now = 0.0;        // curves drawn up to here, marker at the end
+  std::vector<PlotSeries> series;
+  std::vector<std::string> values;  // per series: current value shown in the legend
+};
+void draw_plot(ImDrawList* dl, const PlotSpec& plot, const OverlayStyle& s);
+
+// Vertical colour bar for `range` (display units) with ticks and a title.
+void draw_colour_bar(ImDrawList* dl, Rect bar, const NiceRange& range, const std::function<Rgb(double)>& colour,
+                     const std::string& title, const OverlayStyle& s);
+
+}  // namespace tensegrity::render

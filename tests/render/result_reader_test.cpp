@@ -1,0 +1,208 @@
+#include "render/motion.hpp"
+#include "render/result_reader.hpp"
+#include "solver/result_files.hpp"
+#include "tests/render/render_support.hpp"
+#include "tests/render/synthetic_result.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+namespace tensegrity::render {
+namespace {
+using namespace testing;
+
+std::string read(const std::string& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+void write(const std::string& p, const std::string& text) { std::ofstream(p) << text; }
+
+// Message of the ModelError a call throws ("" if none).
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ResultReader, ReadsBackTheDocumentedFilesExactly) {
+  Model m = bundled_model("clustered_tower");
+  TempDir dir("reader_exact");
+  SyntheticMotion s;
+  s.steps = 20;
+  s.actuator_ids = {m.node_id(m.control.default_actuators.at(0)), m.node_id(m.control.default_actuators.at(1))};
+  write_synthetic_result(dir / "case", m, s);
+  ResultSeries r = read_result(dir / "case", m);
+  ASSERT_EQ(r.rows(), s.steps + 1);
+  EXPECT_EQ(r.case_label, "synthetic");
+  EXPECT_EQ(r.actuator_ids, s.actuator_ids);
+  EXPECT_EQ(r.N.cols(), static_cast<Eigen::Index>(m.elements.size()));
+  const auto free = m.free_nodes();
+  ASSERT_EQ(r.free_node_ids.size(), free.size());
+  for (int row : {0, 7, 20}) {
+    double t = row * s.time_step;
+    EXPECT_DOUBLE_EQ(r.t[row], t);
+    for (size_t j = 0; j < free.size(); ++j) {
+      Eigen::Vector3d d = synthetic_displacement(m, s, free[j], t);
+      EXPECT_EQ(r.displacement.row(row).segment<3>(3 * j).transpose(), d);  // %.17g round-trips
+      EXPECT_EQ(r.u(row, j), d.dot(m.control.observed_direction));
+    }
+    for (size_t k = 0; k < m.elements.size(); ++k) EXPECT_EQ(r.N(row, k), synthetic_force(m, s, int(k), t));
+    EXPECT_EQ(r.f(row, 1), synthetic_actuator(s, 1, t));
+  }
+}
+
+TEST(ResultReader, ReadsWhatTheSolversWriterWrites) {
+  Model m = bundled_model("prism3");
+  TempDir dir("reader_solver_writer");
+  SimulationResult res;
+  res.model = m.file;
+  res.model_name = m.name;
+  res.case_label = "from write_simulation";
+  res.time_step_s = 0.01;
+  res.steps = 3;
+  std::vector<int> free_ids;
+  for (int i : m.free_nodes()) free_ids.push_back(m.node_id(i));
+  History h;
+  h.columns = history_columns(free_ids, {}, int(m.elements.size()));
+  h.values = Eigen::MatrixXd::Zero(4, Eigen::Index(h.columns.size()));
+  for (int r = 0; r < 4; ++r) {
+    h.values(r, 0) = r * 0.01;
+    for (size_t c = 1; c < h.columns.size(); ++c) h.values(r, Eigen::Index(c)) = 0.001 * r + 1e-6 * double(c);
+  }
+  write_simulation(dir / "case", res, h);
+  ResultSeries r = read_result(dir / "case", m);
+  EXPECT_EQ(r.case_label, "from write_simulation");
+  EXPECT_EQ(r.rows(), 4);
+  EXPECT_EQ(r.N(3, 0), h.values(3, h.column("N_0")));
+  EXPECT_EQ(r.displacement(2, 1), h.values(2, h.column("uy_" + std::to_string(free_ids[0]))));
+}
+
+class BadResult : public ::testing::Test {
+ protected:
+  Model m = bundled_model("prism3");
+  TempDir dir{"reader_bad"};
+  std::string d = dir / "case";
+  void SetUp() override {
+    SyntheticMotion s;
+    s.steps = 4;
+    write_synthetic_result(d, m, s);
+  }
+  std::string history() { return read(d + "/history.csv"); }
+};
+
+TEST_F(BadResult, MissingDirectoryOrFileIsNamed) {
+  EXPECT_NE(error_of([&] { read_result(dir / "nowhere", m); }).find("does not exist"), std::string::npos);
+  std::filesystem::remove(d + "/history.csv");
+  std::string e = error_of([&] { read_result(d, m); });
+  EXPECT_NE(e.find("history.csv"), std::string::npos) << e;
+}
+
+TEST_F(BadResult, ResultOfAnotherModelIsRefused) {
+  Model other = bundled_model("prism4");
+  std::string e = error_of([&] { read_result(d, other); });
+  EXPECT_NE(e.find("model_name"), std::string::npos) << e;
+  EXPECT_NE(e.find("prism"), std::string::npos) << e;
+}
+
+TEST_F(BadResult, HistoryWithAColumnTooFewNamesTheColumn) {
+  std::string h = history();
+  h = std::regex_replace(h, std::regex(",N_11\n"), "\n", std::regex_constants::format_first_only);
+  write(d + "/history.csv", h);
+  std::string e = error_of([&] { read_result(d, m); });
+  EXPECT_NE(e.find("line 1, column"), std::string::npos) << e;
+  EXPECT_NE(e.find("N_11"), std::string::npos) << e;
+}
+
+TEST_F(BadResult, ShortHistoryIsRefused) {
+  std::string h = history();
+  h.erase(h.rfind('\n', h.size() - 2) + 1);  // drop the last row
+  write(d + "/history.csv", h);
+  std::string e = error_of([&] { read_result(d, m); });
+  EXPECT_NE(e.find("ends after 4 time steps"), std::string::npos) << e;
+}
+
+TEST_F(BadResult, NonNumberNamesLineAndColumn) {
+  std::string h = history();
+  size_t row3 = 0;
+  for (int i = 0; i < 3; ++i) row3 = h.find('\n', row3) + 1;
+  h.replace(h.find(',', row3) + 1, 1, "x");
+  write(d + "/history.csv", h);
+  std::string e = error_of([&] { read_result(d, m); });
+  EXPECT_NE(e.find("line 4, column 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("not a finite number"), std::string::npos) << e;
+}
+
+TEST_F(BadResult, NonFiniteAndWrongFormatAreRefused) {
+  std::string h = history();
+  size_t row2 = h.find('\n', h.find('\n') + 1) + 1;
+  h.replace(row2, h.find(',', row2) - row2, "nan");
+  write(d + "/history.csv", h);
+  EXPECT_NE(error_of([&] { read_result(d, m); }).find("not a finite number"), std::string::npos);
+  std::string j = read(d + "/result.json");
+  write(d + "/result.json", std::regex_replace(j, std::regex("tensegrity-result"), "something-else"));
+  EXPECT_NE(error_of([&] { read_result(d, m); }).find("format"), std::string::npos);
+  write(d + "/result.json", "{ not json");
+  EXPECT_NE(error_of([&] { read_result(d, m); }).find("not valid JSON"), std::string::npos);
+}
+
+TEST(Motion, SamplesInterpolateLinearlyBetweenSteps) {
+  Model m = bundled_model("prism3");
+  TempDir dir("motion");
+  SyntheticMotion s;
+  s.steps = 10;
+  s.actuator_ids = {m.node_id(m.free_nodes().back())};
+  write_synthetic_result(dir / "c", m, s);
+  ResultSeries r = read_result(dir / "c", m);
+  const int i = m.free_nodes().back();
+  for (double t : {0.0, 0.05, 0.13, 0.2}) {
+    StructureState st = sample_state(m, r, t);
+    int r0 = int(std::floor(t / s.time_step + 1e-12));
+    int r1 = std::min(r0 + 1, s.steps);
+    double w = t / s.time_step - r0;
+    Eigen::Vector3d expect = (1 - w) * synthetic_displacement(m, s, i, r0 * s.time_step) +
+                             w * synthetic_displacement(m, s, i, r1 * s.time_step);
+    EXPECT_LT((st.displacement[i] - expect).norm(), 1e-12) << t;
+    double N2 = (1 - w) * synthetic_force(m, s, 2, r0 * s.time_step) + w * synthetic_force(m, s, 2, r1 * s.time_step);
+    EXPECT_NEAR(st.element_force[2], N2, 1e-9) << t;
+  }
+  // Clamped to the recorded interval; fixed nodes never move.
+  StructureState late = sample_state(m, r, 99.0);
+  EXPECT_DOUBLE_EQ(late.time, s.steps * s.time_step);
+  int fixed_axes = 0;
+  for (size_t n = 0; n < m.nodes.size(); ++n)
+    for (int axis = 0; axis < 3; ++axis)
+      if (m.fixed[n][axis]) {
+        EXPECT_EQ(late.displacement[n][axis], 0.0) << "node " << m.node_id(int(n)) << " axis " << axis;
+        ++fixed_axes;
+      }
+  EXPECT_GT(fixed_axes, 0);
+  StructureState rest = rest_state(m);
+  for (size_t k = 0; k < m.elements.size(); ++k) EXPECT_EQ(rest.element_force[k], m.elements[k].prestress);
+}
+
+TEST(Motion, FrameTimesFollowFpsSpeedOrStride) {
+  FrameSchedule s;
+  s.fps = 25, s.speed = 1;
+  auto t = frame_times(s, 2.0, 0.02);
+  ASSERT_EQ(t.size(), 51u);
+  EXPECT_DOUBLE_EQ(t[10], 0.4);
+  s.speed = 0.5;  // slow motion: twice the frames
+  EXPECT_EQ(frame_times(s, 2.0, 0.02).size(), 101u);
+  s.stride = 5;  // every 5th step of 0.02 s
+  t = frame_times(s, 2.0, 0.02);
+  ASSERT_EQ(t.size(), 21u);
+  EXPECT_DOUBLE_EQ(t[3], 0.3);
+  s.stride = 0, s.t_begin = 1.0, s.t_end = 1.0;
+  EXPECT_EQ(frame_times(s, 2.0, 0.02), std::vector<double>{1.0});
+  s.t_begin = 1.5, s.t_end = 1.0;
+  EXPECT_THROW(frame_times(s, 2.0, 0.02), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tensegrity::render
