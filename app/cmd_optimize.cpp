@@ -1,0 +1,265 @@
+// `tensegrity optimize MODEL --count M --method afsa|exhaustive|random|greedy
+// --out DIR`: which M candidate nodes should carry actuators (paper section 4,
+// eq. 40), by the artificial fish swarm algorithm or a baseline, on the FMPC
+// closed loop. Writes DIR/optimize.json (docs/optimize-format.md).
+#include "app/command.hpp"
+#include "solver/afsa.hpp"
+#include "solver/optimize_files.hpp"
+#include "solver/placement_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+namespace tensegrity::app {
+namespace {
+
+using namespace tensegrity::placement;
+
+struct OptimizeOptions {
+  std::string model, out, method = "afsa", objective = "eq40", congestion = "food-share";
+  int count = 4;
+  AfsaOptions afsa;
+  int node = 0;
+  double alpha = 0.0, beta = 0.0;
+  bool alpha_given = false, beta_given = false, node_given = false;
+  long evaluations = 1000;
+  bool evaluations_given = false;
+  std::uint64_t max_evaluations = 5'000'000;
+  bool compare = false;
+  bool quiet = false;
+};
+
+// A bar on a terminal, else a plain line every 10%: logs stay short.
+class ProgressReporter {
+ public:
+  ProgressReporter(std::string label, std::string unit, bool quiet)
+      : label_(std::move(label)), unit_(std::move(unit)), quiet_(quiet), tty_(::isatty(2) == 1),
+        t0_(std::chrono::steady_clock::now()) {}
+
+  void operator()(long done, long total, double best) {
+    if (quiet_) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int percent = total > 0 ? static_cast<int>(100 * done / total) : 100;
+    if (tty_) {
+      const int width = 30, filled = width * percent / 100;
+      std::fprintf(stderr, "\r%s [%s%s] %ld/%ld %s  best %.6g  %.1f s\x1b[K", label_.c_str(),
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   done, total, unit_.c_str(), best, s);
+      if (done >= total) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    } else if (percent >= next_percent_ || done >= total) {
+      std::fprintf(stderr, "%s: %ld/%ld %s, best %.6g, %.1f s\n", label_.c_str(), done, total,
+                   unit_.c_str(), best, s);
+      while (next_percent_ <= percent) next_percent_ += 10;
+    }
+  }
+
+ private:
+  std::string label_, unit_;
+  bool quiet_, tty_;
+  int next_percent_ = 0;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+nlohmann::json settings_json(const std::string& method, const OptimizeOptions& o,
+                             long random_evaluations) {
+  nlohmann::json s;
+  s["threads"] = o.afsa.threads;
+  if (method == "afsa") {
+    s["fish"] = o.afsa.fish;
+    s["generations"] = o.afsa.generations;
+    s["try_number"] = o.afsa.try_number;
+    s["step"] = o.afsa.step;
+    s["delta"] = o.afsa.delta;
+    s["visual"] = o.afsa.visual;
+    s["congestion"] = o.congestion;
+    s["seed"] = o.afsa.seed;
+  } else if (method == "random") {
+    s["evaluations"] = random_evaluations;
+    s["seed"] = o.afsa.seed;
+  } else if (method == "exhaustive") {
+    s["max_evaluations"] = o.max_evaluations;
+  }
+  return s;
+}
+
+int run_optimize(OptimizeOptions o) {
+  // Options first: nothing is built for a run that cannot start.
+  o.afsa.congestion = o.congestion == "as-printed" ? Congestion::AsPrinted : Congestion::FoodShare;
+  if (o.method == "afsa" || o.compare) validate(o.afsa);
+  if (o.count < 1)
+    throw std::invalid_argument("--count must be at least 1, got " + std::to_string(o.count));
+  if (o.objective == "node-max" && !o.node_given)
+    throw std::invalid_argument("--objective node-max needs --node ID (the node whose peak "
+                                "displacement is minimized)");
+  if (o.objective != "node-max" && o.node_given)
+    throw std::invalid_argument("--node applies to --objective node-max only");
+  if (o.afsa.threads == 0)  // record the count actually used
+    o.afsa.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.evaluations < 1)
+    throw std::invalid_argument("--evaluations must be at least 1, got " +
+                                std::to_string(o.evaluations));
+
+  Model model = load_model(o.model);
+  const auto too_many = [&](size_t candidates) {
+    if (static_cast<size_t>(o.count) > candidates)
+      throw std::invalid_argument(o.model + ": --count " + std::to_string(o.count) +
+                                  " is larger than the " + std::to_string(candidates) +
+                                  " candidate nodes (control.candidate_nodes)");
+  };
+  too_many(model.control.candidate_nodes.size());
+
+  PlacementObjectiveSpec spec;
+  spec.kind = o.objective == "node-max" ? PlacementObjectiveSpec::Kind::NodeMax
+                                        : PlacementObjectiveSpec::Kind::Eq40;
+  spec.node_id = o.node;
+  if (o.alpha_given) spec.alpha = o.alpha;
+  if (o.beta_given) spec.beta = o.beta;
+  const auto t0 = std::chrono::steady_clock::now();
+  PlacementProblem problem(model, spec);
+  const double setup_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int n = problem.candidate_count();
+  too_many(static_cast<size_t>(n));
+
+  // One store of computed objectives shared by every method; each method
+  // counts its own evaluations through its own cache in front of it.
+  EvaluationCache shared([&problem](const Placement& p) { return problem(p); });
+  long afsa_evaluations = -1;
+  auto run_method = [&](const std::string& method) {
+    EvaluationCache cache([&shared](const Placement& p) { return shared(p); });
+    const std::string unit = history_step_name(method);
+    ProgressReporter bar("optimize " + method, unit == "generation" ? "generations" : unit,
+                         o.quiet);
+    Progress progress = [&bar](long d, long t, double b) { bar(d, t, b); };
+    SearchResult r;
+    if (method == "afsa") {
+      r = afsa_search(n, o.count, cache, o.afsa, progress);
+      afsa_evaluations = r.evaluations;
+    } else if (method == "exhaustive") {
+      ExhaustiveOptions e;
+      e.max_evaluations = o.max_evaluations;
+      e.threads = o.afsa.threads;
+      r = exhaustive_search(n, o.count, cache, e, progress);
+    } else if (method == "random") {
+      RandomOptions ro;
+      ro.evaluations = (o.compare && afsa_evaluations > 0 && !o.evaluations_given)
+                           ? afsa_evaluations
+                           : o.evaluations;
+      ro.seed = o.afsa.seed;
+      ro.threads = o.afsa.threads;
+      r = random_search(n, o.count, cache, ro, progress);
+    } else {
+      GreedyOptions g;
+      g.threads = o.afsa.threads;
+      r = greedy_search(n, o.count, cache, g, progress);
+    }
+    return r;
+  };
+
+  OptimizeOutput out;
+  out.model_path = o.model;
+  out.model_name = model.name;
+  out.candidate_ids = problem.candidate_ids();
+  out.excluded_ids = problem.excluded_ids();
+  if (!out.excluded_ids.empty() && !o.quiet) {
+    std::string ids;
+    for (int id : out.excluded_ids) ids += " " + std::to_string(id);
+    std::fprintf(stderr, "optimize: free nodes%s cannot push along the actuator direction and are "
+                 "not candidates\n", ids.c_str());
+  }
+  out.actuator_count = o.count;
+  out.objective = problem.objective_json();
+  out.result = run_method(o.method);
+  out.settings = settings_json(o.method, o, o.method == "random" ? out.result.evaluations : 0);
+  out.settings["plant_setup_s"] = setup_s;
+  if (o.compare) {
+    for (const char* m : {"afsa", "exhaustive", "random", "greedy"}) {
+      if (m == o.method) continue;
+      if (std::string(m) == "exhaustive" && binomial(n, o.count) > o.max_evaluations) {
+        std::fprintf(stderr, "optimize: exhaustive comparison skipped: C(%d, %d) exceeds "
+                     "--max-evaluations %llu\n", n, o.count,
+                     static_cast<unsigned long long>(o.max_evaluations));
+        continue;
+      }
+      out.comparison.push_back(run_method(m));
+    }
+  }
+  const std::vector<int> best_ids = node_ids(out.candidate_ids, out.result.best);
+  out.best_run = problem.run_json(problem.run(out.result.best), best_ids);
+  out.uncontrolled = problem.uncontrolled_json();
+  write_optimize_file(o.out, out);
+
+  std::string ids;
+  for (int id : best_ids) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+  std::printf("%s: actuators at nodes %s, objective %.6g (%ld evaluations, %ld cache hits, "
+              "%.2f s)\n",
+              o.method.c_str(), ids.c_str(), out.result.best_objective, out.result.evaluations,
+              out.result.cache_hits, out.result.wall_time_s);
+  for (const auto& c : out.comparison)
+    std::printf("  %s: objective %.6g (%ld evaluations, %.2f s)\n", c.method.c_str(),
+                c.best_objective, c.evaluations, c.wall_time_s);
+  return kExitOk;
+}
+
+RegisterCommand reg(
+    "optimize", "Actuator placement (AFSA, paper section 4) or a baseline search",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto o = std::make_shared<OptimizeOptions>();
+      sub.add_option("MODEL", o->model, "Model file (JSON)")->required();
+      sub.add_option("--count,-m", o->count, "Number of actuators")->capture_default_str();
+      sub.add_option("--method", o->method, "Search method")
+          ->check(CLI::IsMember({"afsa", "exhaustive", "random", "greedy"}))
+          ->capture_default_str();
+      sub.add_option("--out,-o", o->out, "Output directory (gets optimize.json)")->required();
+      sub.add_option("--objective", o->objective,
+                     "eq40 (sum of alpha mean + beta max amplitude over the observed nodes) or "
+                     "node-max (peak displacement of --node)")
+          ->check(CLI::IsMember({"eq40", "node-max"}))
+          ->capture_default_str();
+      sub.add_option_function<int>("--node", [o](int v) { o->node = v; o->node_given = true; },
+                                   "Node id for --objective node-max");
+      sub.add_option_function<double>("--alpha", [o](double v) { o->alpha = v; o->alpha_given = true; },
+                                       "eq. 40 weight of the mean amplitude (default: the model's)");
+      sub.add_option_function<double>("--beta", [o](double v) { o->beta = v; o->beta_given = true; },
+                                      "eq. 40 weight of the max amplitude (default: the model's)");
+      sub.add_option("--fish", o->afsa.fish, "AFSA: number of fish N")->capture_default_str();
+      sub.add_option("--generations", o->afsa.generations, "AFSA: MaxGen")->capture_default_str();
+      sub.add_option("--try-number", o->afsa.try_number, "AFSA: Try_number")->capture_default_str();
+      sub.add_option("--step", o->afsa.step, "AFSA: Step (node-number units)")->capture_default_str();
+      sub.add_option("--delta", o->afsa.delta, "AFSA: congestion factor")->capture_default_str();
+      sub.add_option("--visual", o->afsa.visual, "AFSA: Visual (node-number units)")
+          ->capture_default_str();
+      sub.add_option("--congestion", o->congestion,
+                     "AFSA congestion test: food-share (delta n_f O_c < O_i) or as-printed "
+                     "(O_c / n_f < delta O_i, see docs/afsa.md)")
+          ->check(CLI::IsMember({"food-share", "as-printed"}))
+          ->capture_default_str();
+      sub.add_option("--seed", o->afsa.seed, "Random seed (afsa, random)")->capture_default_str();
+      sub.add_option("--threads", o->afsa.threads, "Worker threads (0: all cores)")
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str();
+      sub.add_option_function<long>("--evaluations",
+                                    [o](long v) { o->evaluations = v; o->evaluations_given = true; },
+                                    "random: distinct placements to evaluate (default 1000; with "
+                                    "--compare, as many as AFSA needed)");
+      sub.add_option("--max-evaluations", o->max_evaluations,
+                     "exhaustive: refuse search spaces larger than this")
+          ->capture_default_str();
+      sub.add_flag("--compare", o->compare,
+                   "Also run the other methods on the same objective (gap to the exhaustive "
+                   "optimum, evaluations each needed)");
+      sub.add_flag("--quiet,-q", o->quiet, "No progress on stderr");
+      return [o] { return run_optimize(*o); };
+    },
+    40);
+
+}  // namespace
+}  // namespace tensegrity::app

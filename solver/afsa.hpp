@@ -1,0 +1,131 @@
+// The artificial fish swarm algorithm of the paper's section 4 (eqs. 35-37)
+// for choosing which m of n candidate nodes carry actuators (eq. 40's x).
+//
+// Reading of the paper (docs/afsa.md gives the reasoning in full):
+// - A fish's position T_i is a point of R^m in candidate-slot units (slot k =
+//   the k-th candidate node in node-number order), kept sorted, so that the
+//   Euclidean distance between two sorted positions is the distance between
+//   the node SETS (sorting is the optimal matching of two point sets on a
+//   line). Visual = 1.0 and Step = 2 are in these node-number units.
+// - The food concentration O_i is the objective of the node set the
+//   position decodes to: each coordinate rounds to the nearest slot, a slot
+//   already taken goes to the nearest free one (see decode()).
+// - Positions stay continuous between generations (the classic AFSA); only
+//   the evaluation sees integers, and the cache makes re-visits free.
+// - Every fish computes all four behaviours from the same snapshot of the
+//   swarm (synchronous update) and moves to the best result; the bulletin
+//   keeps the best placement ever evaluated.
+// - Congestion (eqs. 36-37): the printed test O_c / N_F < delta O_i, for a
+//   minimization, makes a crowded centre MORE attractive. The default test
+//   is the original maximization test Y_c / n_f > delta Y_i applied to the
+//   food concentration Y = 1 / O, i.e. delta n_f O_c < O_i; the printed one
+//   is available as Congestion::AsPrinted.
+#pragma once
+
+#include "solver/placement_search.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace tensegrity::placement {
+
+enum class Congestion {
+  FoodShare,  // delta * n_f * O_c < O_i  (default, see above)
+  AsPrinted,  // O_c / n_f < delta * O_i  (the paper's text, literally)
+};
+
+struct AfsaOptions {
+  int fish = 180;          // N
+  int generations = 150;   // MaxGen
+  int try_number = 5;      // Try_number, foraging attempts
+  double step = 2.0;       // Step, in slot units
+  double delta = 0.423;    // congestion factor
+  double visual = 1.0;     // Visual, in slot units
+  std::uint64_t seed = 1;
+  int threads = 0;         // 0: hardware concurrency
+  Congestion congestion = Congestion::FoodShare;
+};
+
+// std::invalid_argument naming the bad option.
+void validate(const AfsaOptions& options);
+
+using Position = std::vector<double>;  // sorted, in slot units
+
+enum class Behaviour { Random, Foraging, Swarming, Following };
+const char* to_string(Behaviour b);
+
+// A fish's proposed move and what it would eat there.
+struct Move {
+  Position position;
+  Placement placement;
+  double objective = 0.0;
+  Behaviour behaviour = Behaviour::Random;
+};
+
+// Position -> node set: clamp to [0, n-1], round each coordinate (ascending)
+// to the nearest free slot, ties to the higher slot; result sorted.
+Placement decode(const Position& x, int n);
+
+// Euclidean distance d_ij between two positions.
+double distance(const Position& a, const Position& b);
+
+// Clamps every coordinate to [0, n-1] and sorts.
+void normalize(Position& x, int n);
+
+// The congestion test of eqs. 36-37 for a target with food O_target seen by a
+// fish with food O_i among n_f neighbours. Objectives are non-negative.
+bool congestion_allows(double target_objective, int neighbours,
+                       double own_objective, double delta, Congestion mode);
+
+// T_i + (T_target - T_i) / d * Step * rand (eqs. 35-37); T_i itself when the
+// target coincides with it.
+Position step_towards(const Position& from, const Position& target, double step,
+                      double rand01, int n);
+
+// The fish swarm as one behaviour step sees it: everybody's positions and
+// food at the start of the generation.
+struct Swarm {
+  std::vector<Position> positions;
+  std::vector<double> objectives;
+};
+
+// Indices j != i with d_ij < Visual.
+std::vector<int> neighbours(const Swarm& swarm, int i, double visual);
+
+// Random behaviour (4.1): a random point within Visual of T_i (each
+// coordinate moved by Visual * U(-1, 1)).
+Move random_behaviour(const Position& x, int n, const AfsaOptions& o,
+                      EvaluationCache& f, Rng& rng);
+
+// Foraging (4.2, eq. 35): up to Try_number random points T_j within Visual;
+// the first with O_j < O_i gives the move; if none does, `fallback` (the
+// random behaviour) is the result. Trial points are reported to `seen`.
+Move foraging_behaviour(const Position& x, double own, int n, const AfsaOptions& o,
+                        EvaluationCache& f, Rng& rng, const Move& fallback,
+                        std::vector<Move>* seen = nullptr);
+
+// Swarming (4.3, eq. 36): towards the centre of the neighbours if the
+// congestion test passes, else `fallback` (the foraging result). The centre
+// itself is evaluated and reported to `seen`.
+Move swarming_behaviour(const Swarm& swarm, int i, int n, const AfsaOptions& o,
+                        EvaluationCache& f, Rng& rng, const Move& fallback,
+                        std::vector<Move>* seen = nullptr);
+
+// Following (4.4, eq. 37): towards the best neighbour if the congestion test
+// passes, else `fallback` (the foraging result).
+Move following_behaviour(const Swarm& swarm, int i, int n, const AfsaOptions& o,
+                         EvaluationCache& f, Rng& rng, const Move& fallback);
+
+// One fish, one generation: random, foraging, swarming, following in that
+// order from the fish's own RNG stream, then the best (ties in the order
+// following, swarming, foraging, random). `seen` collects every placement
+// evaluated, for the bulletin.
+Move fish_step(const Swarm& swarm, int i, int n, const AfsaOptions& o,
+               EvaluationCache& f, Rng& rng, std::vector<Move>* seen);
+
+// The whole run. History: one point per generation, 0 = the initial swarm.
+// Progress counts generations.
+SearchResult afsa_search(int n, int m, EvaluationCache& cache, const AfsaOptions& options,
+                         const Progress& progress = {});
+
+}  // namespace tensegrity::placement
