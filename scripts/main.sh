@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, and checks every bundled
-# model (validation, prestress equilibrium, signs, stability, frequencies,
-# closest self-equilibrated prestress, form-finding).
+# The main job: installs what is missing, builds, checks every bundled model,
+# then runs the paper's whole study (uncontrolled, FMPC with the paper's
+# actuator sets, AFSA-optimized placements, rendered frames) and writes
+# out/paper/report.html. Extra arguments go to `tensegrity paper`
+# (e.g. --quick).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,7 +11,11 @@ bash scripts/build.sh
 status=0
 for model in models/*.json; do
   [ "$(basename "$model")" = "model.schema.json" ] && continue
+  # Exit 1 means "valid, but a check fails" (the paper's tabulated prestress
+  # does not balance): reported, not fatal. Bad input (2) is fatal.
   build/bin/tensegrity check "$model" || { rc=$?; [ "$rc" -eq 1 ] || status=$rc; }
   echo
 done
-exit "$status"
+[ "$status" -eq 0 ] || exit "$status"
+build/bin/tensegrity paper --out out/paper "$@"
+echo "report: $(pwd)/out/paper/report.html"

@@ -1,0 +1,522 @@
+// `tensegrity paper --out out/paper [--quick]`: the paper's whole study in one
+// command. For each bundled structure: the checks, the uncontrolled run, FMPC
+// with the paper's actuator sets (Tables 4 and 5 for the beams) and, for the
+// tower, AFSA-optimized placements (Figure 7 with the exhaustive optimum,
+// Tables 8, 10 and 11); frames of the key cases; then out/paper/report.html.
+//
+// Runs in-process on the libraries (closed loop, placement search, result
+// and optimize files, renderer, report builder), never through the CLI. Every
+// run is written as the files `tensegrity simulate` / `optimize` write, plus
+// study.json, so that `tensegrity report out/paper` rebuilds the same report.
+#include "app/command.hpp"
+#include "reports/check_summary.hpp"
+#include "reports/collect.hpp"
+#include "reports/html.hpp"
+#include "reports/paper_comparison.hpp"
+#include "reports/report_builder.hpp"
+#include "solver/afsa.hpp"
+#include "solver/closed_loop.hpp"
+#include "solver/mechanics.hpp"
+#include "solver/model.hpp"
+#include "solver/optimize_files.hpp"
+#include "solver/placement_search.hpp"
+#include "solver/result_files.hpp"
+#ifdef TENSEGRITY_HAVE_RENDER
+#include "render/motion.hpp"
+#include "render/render_job.hpp"
+#endif
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <set>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace tensegrity::app {
+namespace {
+
+using namespace tensegrity::placement;
+using Clock = std::chrono::steady_clock;
+
+struct PaperOptions {
+  std::string out = "out/paper";
+  bool quick = false;
+  bool render = true;
+  int threads = 0;
+  std::uint64_t seed = 1;
+  std::string models_dir = std::string(TENSEGRITY_SOURCE_DIR) + "/models";
+};
+
+// What the study runs. The default follows the paper (section 5); --quick
+// shortens the runs and the searches so that the whole pipeline is exercised
+// in well under a minute.
+struct StudyPlan {
+  double end_time_s = 30.0;             // the paper's 0 to 30 s
+  AfsaOptions figure7;                  // 4 actuators, the paper's N = 180, MaxGen = 150
+  bool certify_figure7 = true;          // exhaustive optimum over all C(24, 4) placements
+  std::vector<std::pair<int, int>> table10;  // (fish, generations)
+  AfsaOptions table11;                  // 3..7 actuators, the paper's 50 fish, 100 generations
+  int width = 560, height = 340;        // frame size
+  double fps = 3.0;                     // frames per simulated second (speed 1)
+};
+
+StudyPlan make_plan(const PaperOptions& o, const reports::PaperTables& paper) {
+  StudyPlan p;
+  p.figure7.seed = p.table11.seed = o.seed;
+  p.figure7.threads = p.table11.threads = o.threads;
+  p.table11.fish = 50;
+  p.table11.generations = 100;
+  for (size_t r = 0; r < paper.table10.rows.size(); ++r)
+    p.table10.push_back({static_cast<int>(paper.table10.number(r, "fish")),
+                         static_cast<int>(paper.table10.number(r, "total_iterations"))});
+  if (o.quick) {
+    p.end_time_s = 6.0;
+    p.figure7.fish = 20;
+    p.figure7.generations = 12;
+    p.table10 = {p.table10.front()};  // the paper's first case, 30 fish x 30 generations
+    p.table11.fish = 12;
+    p.table11.generations = 8;
+    p.width = 320;
+    p.height = 200;
+    p.fps = 2.0;
+  }
+  return p;
+}
+
+// Progress on stderr: one line per step with the time since the start.
+class Log {
+ public:
+  Log() : t0_(Clock::now()) {}
+  void operator()(const std::string& line) const {
+    std::fprintf(stderr, "paper [%6.1f s] %s\n", seconds(), line.c_str());
+    std::fflush(stderr);
+  }
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+ private:
+  Clock::time_point t0_;
+};
+
+// Stage timings for the report's metadata.
+class Timings {
+ public:
+  template <class F>
+  void run(const std::string& stage, F&& f) {
+    const auto t = Clock::now();
+    f();
+    json_[stage] = json_.value(stage, 0.0) + std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  const nlohmann::json& json() const { return json_; }
+
+ private:
+  nlohmann::json json_ = nlohmann::json::object();
+};
+
+std::string nodes_folder(const std::string& prefix, const std::vector<int>& ids) {
+  std::string s = prefix;
+  for (int id : ids) {
+    s += '_';
+    s += std::to_string(id);
+  }
+  return s;
+}
+
+std::string nodes_text(const std::vector<int>& ids) { return reports::format_node_list(ids); }
+
+// One model with its closed-loop plant, built once and shared by its runs.
+// Model and mechanics live on the heap: the plant refers to them.
+struct Structure {
+  std::string key, role, model_path;
+  std::unique_ptr<Model> model_ptr;
+  Model& model() const { return *model_ptr; }
+  std::unique_ptr<Mechanics> mech;
+  std::unique_ptr<ClosedLoopPlant> plant;
+  PlantOptions po;
+  RunOptions ro;
+  fs::path dir;
+  std::string primary;               // folder name of the case the report plots
+  std::vector<int> plot_nodes;
+  std::vector<std::string> key_cases;  // folders rendered side by side
+};
+
+// A simulate run written exactly as `tensegrity simulate` writes it
+// (docs/result-format.md): result.json + history.csv.
+std::string write_case(const Structure& s, const std::vector<int>& actuator_ids, const std::string& folder,
+                       const std::string& label) {
+  const Model& model = s.model();
+  const ClosedLoopPlant& plant = *s.plant;
+  std::vector<int> actuators;
+  for (int id : actuator_ids) actuators.push_back(model.node_index(id));
+  RunOptions ro = s.ro;
+  ro.record_history = true;
+  if (actuators.empty()) ro.saturation = SaturationMode::None;
+  const auto t = Clock::now();
+  const RunResult r = actuators.empty() ? plant.run_uncontrolled(ro) : plant.run(actuators, ro);
+  const double run_s = std::chrono::duration<double>(Clock::now() - t).count();
+  if (!r.finite)
+    throw std::runtime_error(model.file + ": " + label + " diverged at step " + std::to_string(r.diverged_step));
+
+  const DofMap& dofs = s.mech->dofs;
+  const std::vector<int>& free = plant.report_nodes();
+  const bool fmpc = !actuators.empty();
+  SimulationResult out;
+  out.model = s.model_path;
+  out.model_name = model.name;
+  out.case_label = label;
+  out.controller = fmpc ? "fmpc" : "none";
+  out.saturation_mode = saturation_mode_name(ro.saturation);
+  if (fmpc && std::isfinite(ro.limit_N)) out.saturation_N = ro.limit_N;
+  out.actuators = actuator_ids;
+  out.actuator_direction = model.control.actuator_direction;
+  out.observed_direction = model.control.observed_direction;
+  out.time_step_s = s.po.newmark.dt;
+  out.steps = plant.steps();
+  const RunResult& base = plant.uncontrolled();
+  for (size_t i = 0; i < free.size(); ++i) {
+    const int row = static_cast<int>(i), node = free[i];
+    NodeResult n;
+    n.max_abs_m = r.max_abs[row];
+    n.mean_abs_m = r.mean_abs[row];
+    if (fmpc) {
+      n.control_rate = r.control_rate[row];
+      n.uncontrolled_max_abs_m = base.max_abs[row];
+    }
+    for (int axis = 0; axis < 3; ++axis)
+      n.max_abs_xyz_m[axis] = dofs(node, axis) >= 0 ? r.q.row(dofs(node, axis)).cwiseAbs().maxCoeff() : 0.0;
+    out.nodes[model.node_id(node)] = n;
+  }
+  for (int node : plant.observed_nodes()) out.observed_nodes.push_back(model.node_id(node));
+  out.objective = r.objective;
+  out.peak_actuator_force_N = r.peak_force_all;
+  out.rms_actuator_force_N = r.rms_force_all;
+  for (size_t a = 0; a < actuators.size(); ++a)
+    out.actuator_forces[actuator_ids[a]] = {r.peak_force[static_cast<int>(a)], r.rms_force[static_cast<int>(a)]};
+  out.wall_time_s = run_s;
+  out.extra["end_time_s"] = s.po.end_time;
+  out.extra["written_by"] = "tensegrity paper";
+  if (fmpc)
+    out.extra["fmpc"] = {{"prediction_horizon", s.po.fmpc.prediction_horizon},
+                         {"control_horizon", s.po.fmpc.control_horizon},
+                         {"Q", s.po.fmpc.Q},
+                         {"R", s.po.fmpc.R}};
+
+  const int N = plant.steps();
+  const int ne = static_cast<int>(model.elements.size());
+  const int nf = static_cast<int>(free.size()), m = static_cast<int>(actuators.size());
+  std::vector<int> free_ids;
+  for (int node : free) free_ids.push_back(model.node_id(node));
+  History h;
+  h.columns = history_columns(free_ids, actuator_ids, ne);
+  const Eigen::MatrixXd report = dofs.nodal_directions(free, model.control.observed_direction).transpose();
+  const Eigen::MatrixXd sens = element_force_sensitivity(model, dofs, s.mech->prestress);
+  h.values.resize(N + 1, static_cast<Eigen::Index>(h.columns.size()));
+  for (int k = 0; k <= N; ++k) h.values(k, 0) = k * s.po.newmark.dt;
+  h.values.block(0, 1, N + 1, nf) = (report * r.q).transpose();
+  if (m) h.values.block(0, 1 + nf, N + 1, m) = r.u.transpose();
+  for (int i = 0; i < nf; ++i)
+    for (int axis = 0; axis < 3; ++axis) {
+      const int d = dofs(free[i], axis);
+      auto col = h.values.col(1 + nf + m + 3 * i + axis);
+      if (d >= 0) col = r.q.row(d).transpose();
+      else col.setZero();
+    }
+  h.values.rightCols(ne) = ((sens * r.q).colwise() + s.mech->prestress).transpose();
+  write_simulation((s.dir / folder).string(), out, h);
+  return folder;
+}
+
+std::unique_ptr<Structure> load_structure(const PaperOptions& o, const StudyPlan& plan, const std::string& file,
+                                          const std::string& key, const std::string& role) {
+  const std::string path = fs::absolute(fs::path(o.models_dir) / file).lexically_normal().string();
+  auto model = std::make_unique<Model>(load_model(path));
+  model->analysis.end_time = plan.end_time_s;
+  auto owned = std::make_unique<Structure>();
+  Structure& s = *owned;
+  s.key = key;
+  s.role = role;
+  s.model_path = path;
+  s.model_ptr = std::move(model);
+  s.dir = fs::path(o.out) / key;
+  s.po = plant_options(s.model());
+  s.ro = run_options(s.model());
+  s.mech = std::make_unique<Mechanics>(s.model());
+  s.plant = std::make_unique<ClosedLoopPlant>(s.model(), *s.mech, s.po);
+  return owned;
+}
+
+void write_check(const Structure& s) {
+  reports::write_file_atomically((s.dir / reports::kCheckFile).string(), reports::check_summary(s.model()).dump(2));
+}
+
+// Beams (section 5.1): uncontrolled, FMPC at 28 31 32 33 (Table 4, Figure 4)
+// and the twelve policies of Table 5 (Figure 5).
+void run_beam(Structure& s, const reports::PaperTables& paper, const Log& log) {
+  write_case(s, {}, "uncontrolled", "uncontrolled");
+  const std::vector<int> main = reports::table4_actuators();
+  s.primary = write_case(s, main, nodes_folder("fmpc", main), "fmpc " + nodes_text(main));
+  s.key_cases = {"uncontrolled", s.primary};
+  for (size_t r = 0; r < paper.table4.rows.size(); ++r)
+    s.plot_nodes.push_back(static_cast<int>(paper.table4.number(r, "node")));
+  int n = 0;
+  for (size_t r = 0; r < paper.table5.rows.size(); ++r) {
+    std::vector<int> set = reports::parse_node_list(paper.table5.text(r, "actuator_nodes"));
+    const std::string folder = nodes_folder("fmpc", set);
+    if (set.empty() || fs::exists(s.dir / folder / "result.json")) continue;  // each set once per beam
+    write_case(s, set, folder, "fmpc " + nodes_text(set));
+    ++n;
+  }
+  log(s.model().name + ": " + std::to_string(n + 2) + " simulate runs written");
+}
+
+nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s) {
+  return {{"threads", a.threads},       {"fish", a.fish},   {"generations", a.generations},
+          {"try_number", a.try_number}, {"step", a.step},   {"delta", a.delta},
+          {"visual", a.visual},         {"congestion", a.congestion == Congestion::AsPrinted ? "as-printed" : "food-share"},
+          {"seed", a.seed},             {"plant_setup_s", setup_s}};
+}
+
+// Tower (section 5.2): AFSA for 4 actuators with the exhaustive optimum
+// (Figure 7, Table 8), the fish/generation cases of Table 10, 3 to 7
+// actuators (Table 11), and FMPC runs of every best placement.
+void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& paper, const Log& log,
+               Timings& timings, nlohmann::json& seeds) {
+  write_case(s, {}, "uncontrolled", "uncontrolled");
+  const auto t_setup = Clock::now();
+  PlacementProblem problem(s.model(), PlacementObjectiveSpec{});
+  const double setup_s = std::chrono::duration<double>(Clock::now() - t_setup).count();
+  const int n = problem.candidate_count();
+
+  std::set<std::vector<int>> found;  // every search's best placement
+  // One store of computed objectives per actuator count: searches of one
+  // count share what they computed; each counts its own evaluations.
+  std::map<int, std::unique_ptr<EvaluationCache>> stores;
+  auto store = [&](int count) -> EvaluationCache& {
+    auto& p = stores[count];
+    if (!p) p = std::make_unique<EvaluationCache>([&problem](const Placement& x) { return problem(x); });
+    return *p;
+  };
+  auto search = [&](const std::string& folder, int count, const AfsaOptions& a, bool certify) {
+    EvaluationCache& shared = store(count);
+    const long store_before = shared.evaluations();
+    EvaluationCache cache([&shared](const Placement& x) { return shared(x); });
+    std::string label = "AFSA " + std::to_string(count) + " actuators, " + std::to_string(a.fish) + " fish x " +
+                        std::to_string(a.generations) + " generations";
+    int last = -1;
+    Progress progress = [&](long done, long total, double best) {
+      int tenth = total > 0 ? static_cast<int>(10 * done / total) : 10;
+      if (tenth != last && (tenth % 5 == 0)) log(label + ": " + std::to_string(done) + "/" + std::to_string(total) +
+                                                 ", best " + std::to_string(best));
+      last = tenth;
+    };
+    OptimizeOutput out;
+    out.model_path = s.model_path;
+    out.model_name = s.model().name;
+    out.candidate_ids = problem.candidate_ids();
+    out.actuator_count = count;
+    out.objective = problem.objective_json();
+    out.result = afsa_search(n, count, cache, a, progress);
+    out.settings = afsa_settings(a, setup_s);
+    out.settings["store_placements_before"] = store_before;  // > 0: wall time covers new placements only
+    if (certify) {
+      EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
+      ExhaustiveOptions e;
+      e.threads = a.threads;
+      log("exhaustive search over all " + std::to_string(binomial(n, count)) + " placements of " +
+          std::to_string(count) + " actuators");
+      out.comparison.push_back(exhaustive_search(n, count, ecache, e));
+    }
+    const std::vector<int> best = node_ids(out.candidate_ids, out.result.best);
+    out.best_run = problem.run_json(problem.run(out.result.best), best);
+    out.uncontrolled = problem.uncontrolled_json();
+    write_optimize_file((s.dir / folder).string(), out);
+    log(label + ": best " + nodes_text(best) + ", objective " + std::to_string(out.result.best_objective));
+    found.insert(best);
+    return best;
+  };
+
+  timings.run("optimize: Figure 7 (AFSA + exhaustive)",
+              [&] { search("afsa_4_figure7", 4, plan.figure7, plan.certify_figure7); });
+  timings.run("optimize: Table 10", [&] {
+    for (auto [fish, gens] : plan.table10) {
+      AfsaOptions a = plan.figure7;
+      a.fish = fish;
+      a.generations = gens;
+      search("table10_fish" + std::to_string(fish) + "_gen" + std::to_string(gens), 4, a, false);
+    }
+  });
+  timings.run("optimize: Table 11", [&] {
+    std::set<int> done;
+    for (size_t r = 0; r < paper.table11.rows.size(); ++r) {
+      int count = static_cast<int>(paper.table11.number(r, "actuator_count"));
+      if (count == 0 || !done.insert(count).second) continue;
+      search("table11_count" + std::to_string(count), count, plan.table11, false);
+    }
+  });
+  seeds["afsa"] = plan.figure7.seed;
+
+  // FMPC runs of every best placement; the plots (and Table 8) show the
+  // lowest-objective 4-actuator one.
+  timings.run("simulate: tower", [&] {
+    double best_objective = INFINITY;
+    for (const auto& set : found) {
+      const std::string folder = nodes_folder("fmpc", set);
+      write_case(s, set, folder, "fmpc " + nodes_text(set));
+      if (set.size() != 4) continue;
+      const double objective = read_simulation_result((s.dir / folder).string()).objective;
+      if (objective < best_objective) {
+        best_objective = objective;
+        s.primary = folder;
+      }
+    }
+  });
+  log(s.model().name + ": " + std::to_string(found.size() + 1) + " simulate runs written");
+  s.key_cases = {"uncontrolled", s.primary};
+  for (size_t r = 0; r < paper.table8.rows.size(); ++r)
+    s.plot_nodes.push_back(static_cast<int>(paper.table8.number(r, "node")));
+}
+
+#ifdef TENSEGRITY_HAVE_RENDER
+// The structure at rest (model.png) and its key cases side by side.
+void render_structure(const Structure& s, const StudyPlan& plan, const Log& log) {
+  std::ostringstream sink;
+  render::RenderJob rest;
+  rest.model_path = s.model_path;
+  rest.out_dir = (s.dir / "picture").string();
+  rest.animation.width = plan.width;
+  rest.animation.height = plan.height;
+  rest.progress = false;
+  render::run_render_job(rest, sink);
+  fs::rename(s.dir / "picture" / "frame_000000.png", s.dir / reports::kPictureFile);
+  fs::remove_all(s.dir / "picture");
+
+  render::RenderJob job = rest;
+  for (const auto& c : s.key_cases) job.result_dirs.push_back((s.dir / c).string());
+  const fs::path anim = s.dir / "animation";
+  job.out_dir = (anim / "frames").string();
+  job.animation.schedule.fps = plan.fps;
+  job.animation.schedule.speed = 1.0;
+  const render::RenderSummary summary = render::run_render_job(job, sink);
+  const std::vector<double> times = render::frame_times(job.animation.schedule, plan.end_time_s, s.po.newmark.dt);
+  nlohmann::json a = {{"title", "uncontrolled (left) and " + s.primary + " (right)"}, {"cases", s.key_cases}};
+  if (static_cast<int>(times.size()) == summary.frames) a["times_s"] = times;
+  reports::write_file_atomically((anim / reports::kAnimationFile).string(), a.dump(2));
+  log(s.model().name + ": rendered " + std::to_string(summary.frames) + " frames (" + summary.gl + ")");
+}
+#endif
+
+// The output folder holds only what this command wrote: refuse a folder
+// with other content, clear our own previous study.
+void prepare_out(const fs::path& out) {
+  if (!fs::exists(out)) {
+    fs::create_directories(out);
+    return;
+  }
+  if (!fs::is_directory(out)) throw std::invalid_argument(out.string() + ": exists and is not a folder");
+  if (fs::is_empty(out)) return;
+  if (!fs::exists(out / reports::kStudyFile))
+    throw std::invalid_argument(out.string() + ": folder is not empty and holds no earlier study.json; "
+                                "choose another --out");
+  for (const char* key : {"standard_beam", "clustered_beam", "tower"}) fs::remove_all(out / key);
+  fs::remove(out / reports::kStudyFile);
+}
+
+int run_paper(const PaperOptions& o) {
+  const Log log;
+  // Assets first: a missing uPlot must stop the command before minutes of work.
+  const reports::ReportAssets assets = reports::load_assets(TENSEGRITY_SOURCE_DIR);
+  const StudyPlan plan = make_plan(o, assets.paper);
+  prepare_out(o.out);
+  log(std::string(o.quick ? "quick study" : "the paper's study") + " into " + o.out + ", " +
+      std::to_string(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency())) + " threads");
+
+  Timings timings;
+  nlohmann::json seeds = nlohmann::json::object();
+  std::vector<std::unique_ptr<Structure>> owned;
+  timings.run("load models, build plants", [&] {
+    owned.push_back(load_structure(o, plan, "standard_beam.json", "standard_beam", reports::kRoleStandardBeam));
+    owned.push_back(load_structure(o, plan, "clustered_beam.json", "clustered_beam", reports::kRoleClusteredBeam));
+    owned.push_back(load_structure(o, plan, "clustered_tower.json", "tower", reports::kRoleTower));
+  });
+  std::vector<Structure*> structures;
+  for (auto& p : owned) structures.push_back(p.get());
+  timings.run("checks", [&] {
+    for (const Structure* s : structures) write_check(*s);
+  });
+  log("checks written");
+  timings.run("simulate: beams", [&] {
+    run_beam(*structures[0], assets.paper, log);
+    run_beam(*structures[1], assets.paper, log);
+  });
+  run_tower(*structures[2], plan, assets.paper, log, timings, seeds);
+#ifdef TENSEGRITY_HAVE_RENDER
+  if (o.render)
+    timings.run("render", [&] {
+      for (const Structure* s : structures) render_structure(*s, plan, log);
+    });
+#endif
+
+  nlohmann::json study;
+  study["format"] = "tensegrity-study";
+  study["version"] = 1;
+  study["title"] = std::string("The paper's study") + (o.quick ? " (quick)" : "");
+  for (const Structure* s : structures)
+    study["structures"].push_back(
+        {{"dir", s->key}, {"paper_role", s->role}, {"primary_case", s->primary}, {"plot_nodes", s->plot_nodes}});
+  nlohmann::json& meta = study["metadata"];
+  meta["version"] = TENSEGRITY_VERSION;
+  meta["command"] = std::string("tensegrity paper --out ") + o.out + (o.quick ? " --quick" : "");
+  meta["parameters"] = {{"quick", o.quick},
+                        {"end_time_s", plan.end_time_s},
+                        {"time_step_s", structures[0]->po.newmark.dt},
+                        {"Q", structures[0]->po.fmpc.Q},
+                        {"R", structures[0]->po.fmpc.R},
+                        {"prediction_horizon", structures[0]->po.fmpc.prediction_horizon},
+                        {"control_horizon", structures[0]->po.fmpc.control_horizon},
+                        {"figure7_afsa", afsa_settings(plan.figure7, 0.0)},
+                        {"table11_afsa", afsa_settings(plan.table11, 0.0)},
+                        {"table10_cases", plan.table10.size()},
+                        {"threads", o.threads},
+                        {"hardware_threads", std::thread::hardware_concurrency()}};
+  meta["parameters"]["figure7_afsa"].erase("plant_setup_s");
+  meta["parameters"]["table11_afsa"].erase("plant_setup_s");
+  meta["seeds"] = seeds;
+  meta["timings_s"] = timings.json();
+  reports::write_file_atomically((fs::path(o.out) / reports::kStudyFile).string(), study.dump(2));
+
+  const auto t_report = Clock::now();
+  reports::ReportInput in = reports::collect_report({o.out});
+  in.metadata["timings_s"]["report"] = std::chrono::duration<double>(Clock::now() - t_report).count();
+  const std::string report = (fs::path(o.out) / "report.html").string();
+  reports::BuildOptions build;
+  build.frames = reports::BuildOptions::Frames::Link;  // the frames stay beside the report
+  reports::write_report(in, assets, report, build);
+  log("wrote " + report);
+  std::printf("report: %s (%.1f s)\n", report.c_str(), log.seconds());
+  return kExitOk;
+}
+
+const RegisterCommand kRegister{
+    "paper", "Run the paper's whole study (beams, tower, AFSA) and write one HTML report",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<PaperOptions>();
+      sub.add_option("--out,-o", o->out, "Output folder (report.html, study.json, one folder per structure)")
+          ->capture_default_str();
+      sub.add_flag("--quick", o->quick, "Shorter runs, smaller searches, fewer frames (under a minute)");
+      sub.add_flag("!--no-render", o->render, "Skip the rendered frames");
+      sub.add_option("--threads", o->threads, "Worker threads of the searches (0: all cores)")
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str();
+      sub.add_option("--seed", o->seed, "AFSA seed")->capture_default_str();
+      sub.add_option("--models", o->models_dir, "Folder of the bundled models")->capture_default_str();
+      return [o] { return run_paper(*o); };
+    },
+    90};
+
+}  // namespace
+}  // namespace tensegrity::app

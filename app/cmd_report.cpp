@@ -1,0 +1,63 @@
+// `tensegrity report RESULT_DIR... --out report.html`: one HTML report from
+// any set of simulate / optimize outputs (and study folders written by
+// `tensegrity paper`), so users can report their own structures.
+#include "app/command.hpp"
+#include "reports/check_summary.hpp"
+#include "reports/collect.hpp"
+#include "reports/report_builder.hpp"
+#include "solver/model.hpp"
+
+#include <iostream>
+
+namespace tensegrity::app {
+namespace {
+
+struct ReportOptions {
+  std::vector<std::string> dirs;
+  std::string out = "report.html";
+  std::string title;
+  bool checks = true;
+  bool link_frames = false;
+};
+
+int run_report(const ReportOptions& o) {
+  // Assets first: a missing uPlot should stop us before any work.
+  reports::ReportAssets assets = reports::load_assets(TENSEGRITY_SOURCE_DIR);
+  reports::CheckProvider checks;
+  if (o.checks)
+    checks = [](const std::string& model_path) -> nlohmann::json {
+      try {
+        return reports::check_summary(load_model(model_path));
+      } catch (const std::exception& e) {
+        return nlohmann::json{{"error", std::string("checks not computed: ") + e.what()}};
+      }
+    };
+  reports::ReportInput in = reports::collect_report(o.dirs, checks);
+  if (!o.title.empty()) in.title = o.title;
+  if (!in.metadata.contains("version")) in.metadata["version"] = TENSEGRITY_VERSION;
+  reports::BuildOptions build;
+  if (o.link_frames) build.frames = reports::BuildOptions::Frames::Link;
+  reports::write_report(in, assets, o.out, build);
+  std::cout << "report: " << o.out << " (" << in.structures.size() << " structure(s))\n";
+  return kExitOk;
+}
+
+const RegisterCommand kRegister{
+    "report", "Write one HTML report from simulate/optimize result folders",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<ReportOptions>();
+      sub.add_option("dirs", o->dirs, "Result folders (searched recursively), or a `paper` output folder")
+          ->required();
+      sub.add_option("--out,-o", o->out, "HTML file to write")->capture_default_str();
+      sub.add_option("--title", o->title, "Report title");
+      sub.add_flag("--link-frames", o->link_frames,
+                   "Link PNG frames by relative path instead of embedding them (smaller file; keep the "
+                   "folders beside it)");
+      sub.add_flag("!--no-checks", o->checks,
+                   "Do not compute model checks for structures that have no check.json");
+      return [o] { return run_report(*o); };
+    },
+    80};
+
+}  // namespace
+}  // namespace tensegrity::app

@@ -1,0 +1,306 @@
+#include "reports/collect.hpp"
+
+#include "reports/html.hpp"
+#include "solver/json_reader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <tuple>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace tensegrity::reports {
+
+int StructureReport::uncontrolled_case() const {
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (!cases[i].controlled()) return static_cast<int>(i);
+  return -1;
+}
+
+int StructureReport::fmpc_case(std::vector<int> actuators) const {
+  std::sort(actuators.begin(), actuators.end());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    if (!cases[i].controlled()) continue;
+    auto a = cases[i].actuators;
+    std::sort(a.begin(), a.end());
+    if (a == actuators) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int StructureReport::best_optimization(int count) const {
+  int best = -1;
+  for (size_t i = 0; i < optimizations.size(); ++i) {
+    const auto& o = optimizations[i];
+    if (o.actuator_count != count || o.method == "exhaustive") continue;
+    if (best < 0 || o.best_objective < optimizations[best].best_objective) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+double FrameSet::time_of(size_t i) const {
+  if (i < times.size()) return times[i];
+  return files.size() > 1 ? span_s * static_cast<double>(i) / static_cast<double>(files.size() - 1) : 0.0;
+}
+
+const StructureReport* ReportInput::by_role(const std::string& role) const {
+  for (const auto& s : structures)
+    if (s.paper_role == role) return &s;
+  return nullptr;
+}
+
+std::string slug(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (std::isalnum(static_cast<unsigned char>(c)) && static_cast<unsigned char>(c) < 128)
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty() && out.back() != '-')
+      out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.empty() ? "structure" : out;
+}
+
+namespace {
+
+// Folders under `root` (itself included) holding a result.json or an
+// optimize.json, sorted so that the report does not depend on directory order.
+std::vector<fs::path> run_folders(const fs::path& root) {
+  std::vector<fs::path> out;
+  auto consider = [&](const fs::path& p) {
+    if (fs::exists(p / "result.json") || fs::exists(p / "optimize.json")) out.push_back(p);
+  };
+  consider(root);
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    if (!it->is_directory()) continue;
+    if (it->path().filename() == "frames") {
+      it.disable_recursion_pending();
+      continue;
+    }
+    consider(it->path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string resolve_model(const std::string& given, const std::vector<fs::path>& bases) {
+  fs::path p(given);
+  if (p.is_absolute() || fs::exists(p)) return p.string();
+  for (const auto& b : bases)
+    if (fs::exists(b / p)) return (b / p).string();
+  return given;
+}
+
+std::string group_key(const std::string& model_path, const std::string& model_name) {
+  std::error_code ec;
+  if (fs::exists(model_path, ec)) return "file:" + fs::weakly_canonical(model_path, ec).string();
+  return "name:" + model_name;
+}
+
+struct Collector {
+  ReportInput in;
+  std::map<std::string, size_t> index_of_group;
+  std::vector<std::string> group_of;  // per structure
+
+  StructureReport& structure_for(const std::string& key) {
+    auto it = index_of_group.find(key);
+    if (it != index_of_group.end()) return in.structures[it->second];
+    index_of_group[key] = in.structures.size();
+    group_of.push_back(key);
+    in.structures.emplace_back();
+    return in.structures.back();
+  }
+
+  // Adds the runs of `root` to `fixed` (a study structure) or to structures
+  // grouped by model.
+  void add_runs(const fs::path& root, const fs::path& study_dir, StructureReport* fixed) {
+    if (fixed) add_animations(root, *fixed);
+    for (const auto& dir : run_folders(root)) {
+      std::vector<fs::path> bases{dir, study_dir};
+      if (fs::exists(dir / "result.json")) {
+        CaseResult c = read_case(dir.string(), true);
+        c.model = resolve_model(c.model, bases);
+        StructureReport& s = fixed ? *fixed : structure_for(group_key(c.model, c.model_name));
+        if (s.dir.empty()) s.dir = (dir.has_parent_path() ? dir.parent_path() : dir).string();
+        s.cases.push_back(std::move(c));
+      }
+      if (fs::exists(dir / "optimize.json")) {
+        OptimizeResult o = read_optimize(dir.string());
+        o.model = resolve_model(o.model, bases);
+        StructureReport& s = fixed ? *fixed : structure_for(group_key(o.model, o.model_name));
+        if (s.dir.empty()) s.dir = (dir.has_parent_path() ? dir.parent_path() : dir).string();
+        s.optimizations.push_back(std::move(o));
+      }
+    }
+  }
+
+  // animation.json + frames/ folders under `root`.
+  static void add_animations(const fs::path& root, StructureReport& s) {
+    std::vector<fs::path> found;
+    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it)
+      if (it->is_regular_file() && it->path().filename() == kAnimationFile) found.push_back(it->path());
+    std::sort(found.begin(), found.end());
+    for (const auto& file : found) {
+      JsonReader r(file.string());
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(read_text_file(file.string()));
+      } catch (const std::exception& e) {
+        r.fail("", std::string("not valid JSON: ") + e.what());
+      }
+      FrameSet f;
+      f.title = j.contains("title") ? r.string(j["title"], "title") : file.parent_path().filename().string();
+      f.files = find_frames(file.parent_path().string());
+      if (j.contains("times_s")) {
+        const auto& t = r.array(j["times_s"], "times_s");
+        for (size_t i = 0; i < t.size(); ++i) f.times.push_back(r.number(t[i], JsonReader::item("times_s", i)));
+        if (f.times.size() != f.files.size())
+          r.fail("times_s", std::to_string(f.times.size()) + " times for " + std::to_string(f.files.size()) +
+                                " frames in " + (file.parent_path() / "frames").string());
+      }
+      if (!f.files.empty()) s.animations.push_back(std::move(f));
+    }
+  }
+
+  void add_study(const fs::path& dir) {
+    const std::string file = (dir / kStudyFile).string();
+    JsonReader r(file);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(read_text_file(file));
+    } catch (const std::exception& e) {
+      r.fail("", std::string("not valid JSON: ") + e.what());
+    }
+    r.object(j, "");
+    if (r.string(r.require(j, "format", ""), "format") != "tensegrity-study")
+      r.fail("format", "expected \"tensegrity-study\"");
+    if (j.contains("title")) in.title = r.string(j["title"], "title");
+    if (j.contains("metadata")) in.metadata = r.object(j["metadata"], "metadata");
+    const auto& list = r.array(r.require(j, "structures", ""), "structures");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string place = JsonReader::item("structures", i);
+      const auto& e = r.object(list[i], place);
+      fs::path sdir = dir / r.string(r.require(e, "dir", place), JsonReader::child(place, "dir"));
+      if (!fs::is_directory(sdir)) r.fail(JsonReader::child(place, "dir"), "no folder " + sdir.string());
+      StructureReport& s = structure_for("study:" + sdir.string());
+      s.dir = sdir.string();
+      if (e.contains("paper_role")) s.paper_role = r.string(e["paper_role"], JsonReader::child(place, "paper_role"));
+      add_runs(sdir, dir, &s);
+      if (e.contains("primary_case")) {
+        s.primary_folder = r.string(e["primary_case"], JsonReader::child(place, "primary_case"));
+        bool found = false;
+        for (const auto& c : s.cases) found = found || fs::path(c.dir).filename() == s.primary_folder;
+        if (!found) r.fail(JsonReader::child(place, "primary_case"), "no case folder " + s.primary_folder);
+      }
+      if (e.contains("plot_nodes")) {
+        const auto& arr = r.array(e["plot_nodes"], JsonReader::child(place, "plot_nodes"));
+        for (size_t k = 0; k < arr.size(); ++k)
+          s.plot_nodes.push_back(r.integer(arr[k], JsonReader::item(JsonReader::child(place, "plot_nodes"), k)));
+      }
+    }
+  }
+};
+
+nlohmann::json read_check(const fs::path& file) {
+  try {
+    return nlohmann::json::parse(read_text_file(file.string()));
+  } catch (const std::exception& e) {
+    return nlohmann::json{{"error", file.string() + ": " + e.what()}};
+  }
+}
+
+// Runs in reading order: uncontrolled first, then by actuator count and set.
+void sort_cases(StructureReport& s) {
+  std::stable_sort(s.cases.begin(), s.cases.end(), [](const CaseResult& a, const CaseResult& b) {
+    if (a.controlled() != b.controlled()) return !a.controlled();
+    if (a.actuators.size() != b.actuators.size()) return a.actuators.size() < b.actuators.size();
+    return a.actuators < b.actuators;
+  });
+  std::stable_sort(s.optimizations.begin(), s.optimizations.end(), [](const OptimizeResult& a, const OptimizeResult& b) {
+    return std::tie(a.actuator_count, a.fish, a.generations) < std::tie(b.actuator_count, b.fish, b.generations);
+  });
+  for (size_t k = 0; k < s.cases.size(); ++k)
+    if (!s.primary_folder.empty() && fs::path(s.cases[k].dir).filename() == s.primary_folder)
+      s.primary_case = static_cast<int>(k);
+}
+
+void complete(StructureReport& s, const CheckProvider& check) {
+  sort_cases(s);
+  std::string model_path, model_name;
+  if (!s.cases.empty()) {
+    model_path = s.cases.front().model;
+    model_name = s.cases.front().model_name;
+  } else if (!s.optimizations.empty()) {
+    model_path = s.optimizations.front().model;
+    model_name = s.optimizations.front().model_name;
+  }
+  s.model = summarize_model(model_path);
+  s.title = !s.model.name.empty() ? s.model.name : (!model_name.empty() ? model_name : model_path);
+
+  std::vector<fs::path> places;
+  if (!s.dir.empty()) places.emplace_back(s.dir);
+  for (const auto& c : s.cases) places.emplace_back(c.dir);
+  for (const auto& p : places) {
+    if (s.check.is_null() && fs::exists(p / kCheckFile)) s.check = read_check(p / kCheckFile);
+    if (s.picture.empty() && fs::exists(p / kPictureFile)) s.picture = (p / kPictureFile).string();
+  }
+  if (s.check.is_null() && check && s.model.loaded) s.check = check(model_path);
+  for (const auto& c : s.cases)
+    if (!c.frames.empty()) s.animations.push_back({c.label, c.frames, {}, c.steps * c.time_step_s});
+  int unc = s.uncontrolled_case();
+  if (s.picture.empty()) {
+    const auto& c = unc >= 0 ? s.cases[unc] : (s.cases.empty() ? CaseResult{} : s.cases.front());
+    if (!c.frames.empty()) s.picture = c.frames.front();
+  }
+
+  if (s.primary_case < 0) {  // the FMPC run with the lowest objective
+    for (size_t k = 0; k < s.cases.size(); ++k) {
+      if (!s.cases[k].controlled()) continue;
+      if (s.primary_case < 0 || s.cases[k].objective < s.cases[s.primary_case].objective)
+        s.primary_case = static_cast<int>(k);
+    }
+  }
+  if (s.plot_nodes.empty()) {  // the four observed nodes that move most
+    int ref = unc >= 0 ? unc : s.primary_case;
+    if (ref >= 0) {
+      std::vector<std::pair<double, int>> by_max;
+      for (int id : s.cases[ref].observed_nodes) by_max.push_back({-s.cases[ref].max_abs(id), id});
+      std::sort(by_max.begin(), by_max.end());
+      for (size_t k = 0; k < by_max.size() && k < 4; ++k) s.plot_nodes.push_back(by_max[k].second);
+      std::sort(s.plot_nodes.begin(), s.plot_nodes.end());
+    }
+  }
+}
+
+}  // namespace
+
+ReportInput collect_report(const std::vector<std::string>& dirs, const CheckProvider& check) {
+  Collector col;
+  for (const auto& d : dirs) {
+    fs::path dir(d);
+    if (!fs::is_directory(dir)) throw std::invalid_argument(d + ": not a folder");
+    size_t before = col.in.structures.size();
+    size_t runs_before = 0;
+    for (const auto& s : col.in.structures) runs_before += s.cases.size() + s.optimizations.size();
+    if (fs::exists(dir / kStudyFile)) col.add_study(dir);
+    else col.add_runs(dir, dir, nullptr);
+    size_t runs_after = 0;
+    for (const auto& s : col.in.structures) runs_after += s.cases.size() + s.optimizations.size();
+    if (runs_after == runs_before && col.in.structures.size() == before)
+      throw std::invalid_argument(d + ": no result.json or optimize.json in this folder or below it");
+  }
+  std::set<std::string> used;
+  for (auto& s : col.in.structures) {
+    complete(s, check);
+    std::string key = slug(s.title);
+    for (int n = 2; used.count(key); ++n) key = slug(s.title) + "-" + std::to_string(n);
+    used.insert(key);
+    s.key = key;
+  }
+  return col.in;
+}
+
+}  // namespace tensegrity::reports

@@ -1,0 +1,40 @@
+// Gathers a ReportInput from result directories: simulate outputs
+// (result.json + history.csv + frames/), optimize outputs (optimize.json),
+// and optionally a study.json (written by `tensegrity paper`) that names each
+// structure's paper role, the case the plots show and the run metadata.
+#pragma once
+
+#include "reports/report_input.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tensegrity::reports {
+
+// study.json: format "tensegrity-study", version 1:
+//   {"title": ..., "metadata": {...},
+//    "structures": [{"dir": "standard_beam", "paper_role": "standard_beam",
+//                    "primary_case": "fmpc_28_31_32_33", "plot_nodes": [10, 12]}]}
+// Paths in it are relative to the folder holding study.json.
+inline constexpr const char* kStudyFile = "study.json";
+inline constexpr const char* kCheckFile = "check.json";     // per structure folder
+inline constexpr const char* kPictureFile = "model.png";    // per structure folder
+// animation.json: {"title": ..., "times_s": [...]} beside a frames/ folder.
+inline constexpr const char* kAnimationFile = "animation.json";
+
+// Model file -> check results as JSON (null if it cannot be computed). The
+// CLI passes one that runs the solver's checks when a folder has no check.json.
+using CheckProvider = std::function<nlohmann::json(const std::string& model_path)>;
+
+// Each entry of `dirs` is a result folder, a folder of result folders
+// (searched recursively), or a study folder. Throws ModelError (names the
+// file) on a bad result file, std::invalid_argument when a folder holds no
+// result at all.
+ReportInput collect_report(const std::vector<std::string>& dirs,
+                           const CheckProvider& check = {});
+
+// Lower-case letters, digits and '-' only.
+std::string slug(const std::string& text);
+
+}  // namespace tensegrity::reports

@@ -1,0 +1,34 @@
+// The paper's tables as shipped in assets/paper-tables/*.csv (see the README
+// there): the numbers the report sets beside ours.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tensegrity::reports {
+
+struct CsvTable {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  int column(const std::string& name) const;  // throws naming the file when absent
+  const std::string& text(size_t row, const std::string& name) const;
+  double number(size_t row, const std::string& name) const;  // NaN for an empty cell
+};
+CsvTable read_csv(const std::string& path);  // throws std::runtime_error naming file and line
+
+std::vector<int> parse_node_list(const std::string& text);  // "4 11 18" -> {4, 11, 18}; "none" -> {}
+std::string format_node_list(const std::vector<int>& nodes);  // the inverse
+
+struct PaperTables {
+  CsvTable table4;   // beam max displacement per node
+  CsvTable table5;   // node 33 under actuator policies
+  CsvTable table8;   // tower layers
+  CsvTable table10;  // AFSA runs
+  CsvTable table11;  // tower actuator count
+};
+// `dir` is assets/paper-tables of the source tree.
+PaperTables load_paper_tables(const std::string& dir);
+
+}  // namespace tensegrity::reports

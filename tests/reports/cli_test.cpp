@@ -1,0 +1,130 @@
+// The two commands end to end through the built CLI: `tensegrity report`
+// on synthetic result folders, `tensegrity paper --quick` on the bundled
+// models (then opened in chromium), and their bad-input exits.
+#include "browser_check.hpp"
+#include "reports/collect.hpp"
+#include "reports/html.hpp"
+#include "solver/optimize_files.hpp"
+#include "solver/result_files.hpp"
+#include "synthetic_study.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+using namespace tensegrity;
+using namespace tensegrity::reports;
+using namespace tensegrity::testing;
+
+namespace {
+
+// Exit status of the CLI with these arguments; output to `log`.
+int cli(const std::string& args, const fs::path& log) {
+  std::string cmd = std::string(TENSEGRITY_CLI) + " " + args + " > '" + log.string() + "' 2>&1";
+  int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+}  // namespace
+
+TEST(ReportCommand, WritesAReportOfAnyResultFolders) {
+  ScratchDir dir;
+  write_synthetic_study(dir / "study", false);
+  // the beams' folders without the study: a report of the user's own runs
+  fs::path out = dir / "own.html";
+  ASSERT_EQ(cli("report '" + (dir / "study" / "standard_beam").string() + "' '" +
+                    (dir / "study" / "tower").string() + "' --no-checks --out '" + out.string() + "'",
+                dir / "log"),
+            0)
+      << read_text_file((dir / "log").string());
+  std::string html = read_text_file(out.string());
+  EXPECT_NE(html.find("data-section=\"structure-synthetic-standard-beam\""), std::string::npos);
+  EXPECT_NE(html.find("data-section=\"structure-synthetic-tower-optimization\""), std::string::npos);
+  EXPECT_EQ(html.find("data-section=\"paper-tables\""), std::string::npos);  // no study, no roles
+  // the study folder itself gives the paper tables
+  ASSERT_EQ(cli("report '" + (dir / "study").string() + "' --no-checks --out '" + out.string() + "'", dir / "log"), 0);
+  EXPECT_NE(read_text_file(out.string()).find("data-section=\"table-11\""), std::string::npos);
+}
+
+TEST(ReportCommand, BadInputExitsTwoNamingTheProblem) {
+  ScratchDir dir;
+  EXPECT_EQ(cli("report '" + (dir / "nothing").string() + "' --out '" + (dir / "r.html").string() + "'", dir / "log"), 2);
+  EXPECT_NE(read_text_file((dir / "log").string()).find("not a folder"), std::string::npos);
+  EXPECT_EQ(cli("report '" + dir.path().string() + "' --out '" + (dir / "r.html").string() + "'", dir / "log"), 2);
+  // a broken result.json: the message names the file
+  auto s = synthetic_tower();
+  write_case(dir / "runs" / "c", write_model(dir / "runs", s), s, {"c", "none", {}, 1.0});
+  write_text(dir / "runs" / "c" / "result.json", "{\"format\": \"tensegrity-result\"}");
+  EXPECT_EQ(cli("report '" + (dir / "runs").string() + "' --out '" + (dir / "r.html").string() + "'", dir / "log"), 2);
+  EXPECT_NE(read_text_file((dir / "log").string()).find("result.json"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "r.html"));
+}
+
+TEST(PaperCommand, RefusesAFolderItDidNotWrite) {
+  ScratchDir dir;
+  write_text(dir / "foreign" / "notes.txt", "mine");
+  EXPECT_EQ(cli("paper --quick --out '" + (dir / "foreign").string() + "'", dir / "log"), 2);
+  EXPECT_TRUE(fs::exists(dir / "foreign" / "notes.txt"));
+  write_text(dir / "file", "x");
+  EXPECT_EQ(cli("paper --quick --out '" + (dir / "file").string() + "'", dir / "log"), 2);
+}
+
+TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
+  ScratchDir dir;
+  fs::path out = dir / "paper";
+  ASSERT_EQ(cli("paper --quick --out '" + out.string() + "'", dir / "log"), 0) << read_text_file((dir / "log").string());
+  ASSERT_TRUE(fs::exists(out / "report.html"));
+  ReportInput in = collect_report({out.string()});
+  ASSERT_EQ(in.structures.size(), 3u);
+  const StructureReport* beams[] = {in.by_role(kRoleStandardBeam), in.by_role(kRoleClusteredBeam)};
+  for (const StructureReport* b : beams) {
+    ASSERT_NE(b, nullptr);
+    ASSERT_GE(b->uncontrolled_case(), 0);
+    const int k = b->fmpc_case({28, 31, 32, 33});
+    ASSERT_GE(k, 0);
+    EXPECT_EQ(b->primary_case, k);
+    for (const auto& p : table5_policies()) EXPECT_GE(b->fmpc_case(p), 0) << b->title;
+    // The report's control rate (from two max displacements) against the
+    // one the closed loop wrote, node by node.
+    const auto& unc = b->cases[b->uncontrolled_case()];
+    for (const auto& [id, n] : b->cases[k].nodes) {
+      ASSERT_FALSE(std::isnan(n.control_rate)) << id;
+      EXPECT_NEAR(n.control_rate, (unc.max_abs(id) - n.max_abs_m) / unc.max_abs(id), 1e-12) << id;
+    }
+    EXPECT_FALSE(b->check.is_null());
+    EXPECT_EQ(b->check["format"], "tensegrity-check");
+  }
+  const StructureReport* tower = in.by_role(kRoleTower);
+  ASSERT_NE(tower, nullptr);
+  for (int count = 3; count <= 7; ++count) {
+    int o = tower->best_optimization(count);
+    ASSERT_GE(o, 0) << count;
+    const auto& opt = tower->optimizations[o];
+    EXPECT_EQ(static_cast<int>(opt.best.size()), count);
+    // The search's objective of its best placement equals the simulate run's
+    // objective of the same placement (two code paths, same closed loop).
+    int run = tower->fmpc_case(opt.best);
+    ASSERT_GE(run, 0) << count;
+    EXPECT_NEAR(tower->cases[run].objective, opt.best_objective, 1e-9 * opt.best_objective);
+  }
+  // Figure 7: no AFSA result beats the certified optimum over every placement.
+  bool certified = false;
+  for (const auto& o : tower->optimizations)
+    if (std::isfinite(o.exhaustive_optimum)) {
+      certified = true;
+      for (const auto& p : o.history) EXPECT_GE(p.best_objective, o.exhaustive_optimum * (1 - 1e-12));
+    }
+  EXPECT_TRUE(certified);
+  EXPECT_TRUE(in.metadata["timings_s"].contains("optimize: Table 11"));
+
+  if (!chromium_available()) GTEST_SKIP() << "no /usr/bin/chromium: browser part skipped";
+  BrowserCheck check;
+  check.report = (out / "report.html").string();
+  check.sections = {"summary", "structure-standard-tensegrity-cantilever-beam", "paper-tables", "table-4",
+                    "table-5", "table-8", "table-10", "table-11", "metadata"};
+  check.min_charts = 20;
+  check.screenshot = (dir / "paper.png").string();
+  std::string log;
+  EXPECT_EQ(run_browser_check(check, &log), 0) << log;
+}

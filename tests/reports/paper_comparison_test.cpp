@@ -1,0 +1,144 @@
+// The paper's tables beside ours: every "ours" cell is recomputed here from
+// the synthetic formula, every "paper" cell is the paper's printed number.
+#include "reports/collect.hpp"
+#include "reports/html.hpp"
+#include "reports/paper_comparison.hpp"
+#include "synthetic_study.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace tensegrity::reports;
+using namespace tensegrity::testing;
+
+namespace {
+
+struct Study : ::testing::Test {
+  ScratchDir dir;
+  ReportInput in;
+  PaperTables paper;
+  void SetUp() override {
+    write_synthetic_study(dir.path(), false);
+    in = collect_report({dir.path().string()});
+    paper = load_paper_tables(source_dir() + "/assets/paper-tables");
+  }
+};
+
+// Row whose first cell is `key`.
+const std::vector<Cell>& row(const HtmlTable& t, const std::string& key) {
+  for (const auto& r : t.body)
+    if (!r.empty() && r[0].text == key) return r;
+  throw std::runtime_error("no row " + key);
+}
+
+}  // namespace
+
+TEST(PaperComparison, ControlRateIsTheRelativeDropOfTheMaximum) {
+  EXPECT_DOUBLE_EQ(control_rate_pct(2.0, 0.5), 75.0);
+  EXPECT_DOUBLE_EQ(control_rate_pct(1.0, 1.5), -50.0);
+  EXPECT_TRUE(std::isnan(control_rate_pct(0.0, 0.0)));
+  EXPECT_TRUE(std::isnan(control_rate_pct(kNaN, 1.0)));
+}
+
+TEST_F(Study, Table4SetsOursBesideThePapersNumbers) {
+  HtmlTable t = table4(in, paper);
+  ASSERT_EQ(t.body.size(), 8u);  // the paper's eight nodes
+  const auto& r = row(t, "10");
+  ASSERT_EQ(r.size(), 19u);
+  double u = synthetic_stats(0.05 * 10, 1.0).first, c = synthetic_stats(0.05 * 10, synthetic_fmpc_scale()).first;
+  EXPECT_EQ(r[1].text, "0.83");  // paper: standard, uncontrolled, node 10
+  EXPECT_EQ(r[2].text, fixed(u, 2));
+  EXPECT_EQ(r[3].text, (u - 0.83 >= 0 ? "+" : "") + fixed(u - 0.83, 2));
+  EXPECT_EQ(r[4].text, "0.35");
+  EXPECT_EQ(r[5].text, fixed(c, 2));
+  EXPECT_EQ(r[7].text, "57.54");
+  EXPECT_EQ(r[8].text, fixed(100.0 * (1.0 - synthetic_fmpc_scale()), 2));
+  EXPECT_EQ(r[10].text, "0.32");  // clustered, uncontrolled
+}
+
+TEST_F(Study, Table4ShowsDashesWithoutRuns) {
+  ReportInput empty;
+  HtmlTable t = table4(empty, paper);
+  const auto& r = row(t, "32");
+  EXPECT_EQ(r[1].text, "2.13");
+  EXPECT_EQ(r[2].text, "-");
+  EXPECT_EQ(r[3].text, "-");
+  EXPECT_FALSE(t.notes.empty());
+}
+
+TEST_F(Study, Table5HasOneRowPerPolicyWithBothBeams) {
+  HtmlTable t = table5(in, paper);
+  EXPECT_EQ(t.body.size(), 13u);  // uncontrolled + 12 policies
+  const auto& unc = row(t, "uncontrolled");
+  EXPECT_EQ(unc[1].text, "2.13");
+  EXPECT_EQ(unc[2].text, fixed(synthetic_stats(0.05 * 33, 1.0).first, 2));
+  EXPECT_EQ(unc[7].text, "1.59");
+  EXPECT_EQ(unc[8].text, fixed(synthetic_stats(0.9, 1.0).first, 2));  // clustered beam's node 33
+  const auto& p = row(t, "17 22 27 32");
+  EXPECT_EQ(p[1].text, "1.23");
+  EXPECT_EQ(p[5].text, fixed(50.0, 2));  // policies scale by 0.5
+  EXPECT_EQ(p[10].text, "70.82");
+}
+
+TEST_F(Study, Table8UsesOurBestFourActuatorPlacement) {
+  bool ours = false;
+  EXPECT_EQ(table8_actuators(*in.by_role(kRoleTower), &ours), synthetic_tower_best(4));
+  EXPECT_TRUE(ours);
+  HtmlTable t = table8(in, paper);
+  ASSERT_EQ(t.body.size(), 6u);
+  const auto& r = t.body.back();  // 30 m, node 18
+  EXPECT_EQ(r[1].text, "18");
+  double u = synthetic_stats(0.07 * 18, 1.0).first, c = synthetic_stats(0.07 * 18, 1.0 - 0.08 * 4).first;
+  EXPECT_EQ(r[3].text, fixed(u, 2));
+  EXPECT_EQ(r[6].text, fixed(c, 2));
+  EXPECT_EQ(r[9].text, fixed(100.0 * 0.08 * 4, 2));
+  EXPECT_NE(t.caption.find("4 11 12 19"), std::string::npos);
+}
+
+TEST_F(Study, Table10MatchesRunsByFishAndIterations) {
+  HtmlTable t = table10(in, paper);
+  ASSERT_EQ(t.body.size(), 12u);
+  const auto& first = t.body[0];  // 30 fish, 30 iterations: run exists
+  EXPECT_EQ(first[2].text, "16");
+  EXPECT_EQ(first[3].text, "10");
+  EXPECT_EQ(first[5].text, "0.50");  // history elapsed_s at the convergence generation
+  EXPECT_EQ(first[6].text, "70");
+  EXPECT_EQ(first[7].text, "1.50");
+  EXPECT_EQ(first[8].text, "321");
+  EXPECT_EQ(first[9].text, "1.50");  // ran alone: its own wall time
+  EXPECT_EQ(first[10].text, fixed(70 * 60 / 1.5, 0) + "\u00d7");
+  EXPECT_EQ(first[11].text, "23.5489");
+  EXPECT_EQ(first[12].text, "6.5000");
+  EXPECT_EQ(t.body[1][12].text, "-");  // 30 fish, 60 iterations: not run
+}
+
+TEST_F(Study, Table10EstimatesTheTimeAloneOfARunThatSharedAStore) {
+  // The 30 x 30 run found 100 placements already computed: its time alone is
+  // its evaluations x the rate of the run that started empty (1.5 s / 321).
+  fs::path f = dir / "tower" / "afsa_4_fish30_gen30" / "optimize.json";
+  auto j = nlohmann::json::parse(read_text_file(f.string()));
+  j["settings"]["store_placements_before"] = 100;
+  j["evaluations"] = 642;
+  write_text(f, j.dump());
+  in = collect_report({dir.path().string()});
+  HtmlTable t = table10(in, paper);
+  EXPECT_EQ(t.body[0][7].text, "1.50");
+  EXPECT_EQ(t.body[0][9].text, fixed(642 * 1.5 / 321, 2));
+  EXPECT_EQ(t.notes.size(), 3u);
+}
+
+TEST_F(Study, Table11AndItsChartFollowTheActuatorCount) {
+  HtmlTable t = table11(in, paper);
+  ASSERT_EQ(t.body.size(), 18u);
+  const auto& r = t.body[3];  // 3 actuators, node 15
+  EXPECT_EQ(r[0].text, "3");
+  EXPECT_EQ(r[1].text, "4 11 18");
+  EXPECT_EQ(r[2].text, "4 11 18");
+  EXPECT_EQ(r[7].text, "35.52");
+  EXPECT_EQ(r[8].text, fixed(100.0 * 0.08 * 3, 2));
+  ChartSpec c = control_rate_chart("c", in, paper);
+  EXPECT_EQ(c.x, (std::vector<double>{3, 4, 5, 6, 7}));
+  ASSERT_EQ(c.series.size(), 6u);  // ours + paper for nodes 15, 13, 18
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(c.series[0].values[k], 100.0 * 0.08 * (k + 3), 1e-9);
+  EXPECT_DOUBLE_EQ(c.series[1].values[0], 35.52);
+}
