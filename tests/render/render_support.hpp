@@ -26,8 +26,10 @@ inline std::string source_path(const std::string& relative) {
 inline Model bundled_model(const std::string& name) { return load_model(source_path("models/" + name + ".json")); }
 
 inline FrameRenderer& shared_renderer(int width, int height, int msaa = 0) {
-  static std::map<std::tuple<int, int, int>, std::unique_ptr<FrameRenderer>> renderers;
-  auto& r = renderers[{width, height, msaa}];
+  // Never destroyed: at exit Mesa tears its own state down first, and a
+  // context made current from a static destructor then crashes the process.
+  static auto* renderers = new std::map<std::tuple<int, int, int>, std::unique_ptr<FrameRenderer>>();
+  auto& r = (*renderers)[{width, height, msaa}];
   if (!r) {
     FrameSettings s;
     s.width = width, s.height = height, s.msaa_samples = msaa;

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 struct CliRun {
@@ -16,7 +18,10 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-  std::string path = ::testing::TempDir() + "cli_check_out.txt";
+  // One file per call and process: ctest runs these tests in parallel.
+  static int calls = 0;
+  std::string path = ::testing::TempDir() + "cli_check_out_" + std::to_string(getpid()) + "_" +
+                     std::to_string(++calls) + ".txt";
   std::string cmd = std::string(TENSEGRITY_CLI) + " " + args + " >" + path + " 2>&1";
   int s = std::system(cmd.c_str());
   CliRun r;
