@@ -37,6 +37,7 @@
 #include "render/render_job.hpp"
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -174,7 +175,11 @@ ActuatorSet nodal_actuators(const Model& model, const std::vector<int>& ids) {
 
 // A simulate run written exactly as `tensegrity simulate` writes it
 // (docs/result-format.md): result.json + history.csv.
+// A placement already run (several searches or paper sets may name it) is
+// not run again.
 std::string write_case(Structure& s, const ActuatorSet& actuators) {
+  const std::string planned = case_folder(actuator_labels(s.model(), actuators));
+  if (std::find(s.cases.begin(), s.cases.end(), planned) != s.cases.end()) return planned;
   const CaseRun run = run_case(*s.problem, actuators, case_options(s.model()));
   CaseInfo info;
   info.model_path = s.model_path;
@@ -265,6 +270,20 @@ void search_beam(Structure& s, const AfsaOptions& a, const Log& log) {
       " generations: best " + case_folder(best) + ", objective " + std::to_string(out.result.best_objective));
 }
 
+struct CsvTableColumn {
+  const reports::CsvTable* table;
+  const char* column;
+};
+
+// The bulletin (best placement so far) of an AFSA run at `generation`, or at
+// its last generation when it ran fewer; null without a history.
+const Placement* bulletin_at(const SearchResult& r, long generation) {
+  const Placement* at = nullptr;
+  for (const HistoryPoint& p : r.history)
+    if (p.step <= generation && !p.best.empty()) at = &p.best;
+  return at;
+}
+
 // Tower (section 5.2): AFSA for 4 actuators with the exhaustive optimum
 // (Figure 7, Table 8), the fish/generation cases of Table 10, 3 to 7
 // actuators (Table 11), and FMPC runs of every best placement.
@@ -285,7 +304,7 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     if (!p) p = std::make_unique<EvaluationCache>([&problem](const Placement& x) { return problem(x); });
     return *p;
   };
-  auto search = [&](const std::string& folder, int count, const AfsaOptions& a, bool certify) {
+  auto search = [&](const std::string& folder, int count, const AfsaOptions& a, bool certify) -> SearchResult {
     EvaluationCache& shared = store(count);
     const long store_before = shared.evaluations();
     EvaluationCache cache([&shared](const Placement& x) { return shared(x); });
@@ -319,10 +338,12 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     s.optimizations.push_back(folder);
     log(label + ": best " + case_folder(best) + ", objective " + std::to_string(out.result.best_objective));
     found.insert(out.result.best);
+    return out.result;
   };
 
+  SearchResult figure7;
   timings.run("optimize: Figure 7 (AFSA + exhaustive)",
-              [&] { search("afsa_4_figure7", 4, plan.figure7, plan.certify_figure7); });
+              [&] { figure7 = search("afsa_4_figure7", 4, plan.figure7, plan.certify_figure7); });
   // Placements tied with the certified optimum (symmetry): every one within
   // kTieRelativeTolerance, from the store the exhaustive search filled.
   if (plan.certify_figure7) {
@@ -371,15 +392,24 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
         s.afsa_best = problem.actuators(slots);
       }
     }
-    // The paper's own placements of Table 11 (3 to 7 actuators), run exactly
+    // The paper's own placements of Table 11 (3 to 7 actuators) and of
+    // Figure 8 (its AFSA run's bulletin at generations 3 to 40), run exactly
     // as the paper gives them, beside ours.
-    std::set<std::vector<int>> paper_sets;
-    for (size_t r = 0; r < paper.table11.rows.size(); ++r) {
-      const std::vector<int> set = reports::parse_node_list(paper.table11.text(r, "actuator_nodes"));
-      if (!set.empty() && paper_sets.insert(set).second) write_case(s, nodal_actuators(s.model(), set));
+    for (const CsvTableColumn& list : {CsvTableColumn{&paper.table11, "actuator_nodes"},
+                                       CsvTableColumn{&paper.figure8, "actuator_nodes"}})
+      for (size_t r = 0; r < list.table->rows.size(); ++r) {
+        const std::vector<int> set = reports::parse_node_list(list.table->text(r, list.column));
+        if (!set.empty()) write_case(s, nodal_actuators(s.model(), set));
+      }
+    // Figure 8's counterpart: our Figure 7 run's bulletin at the paper's
+    // generations (the last generation run when the search was shorter).
+    for (size_t r = 0; r < paper.figure8.rows.size(); ++r) {
+      const long generation = static_cast<long>(paper.figure8.number(r, "generation"));
+      const Placement* at = bulletin_at(figure7, generation);
+      if (at) write_case(s, problem.actuators(*at));
     }
   });
-  log(s.model().name + ": " + std::to_string(found.size() + 2) + " simulate runs written");
+  log(s.model().name + ": " + std::to_string(s.cases.size()) + " simulate runs written");
   s.key_cases = {"uncontrolled", s.primary};
   for (size_t r = 0; r < paper.table8.rows.size(); ++r)
     s.plot_nodes.push_back(static_cast<int>(paper.table8.number(r, "node")));

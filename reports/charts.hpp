@@ -15,7 +15,7 @@ namespace tensegrity::reports {
 struct Series {
   std::string label;
   std::vector<double> values;   // NaN: a gap
-  std::string style = "line";   // "line", "dashed", "step", "points"
+  std::string style = "line";   // "line", "dashed", "step", "points", "scatter" (points only)
   std::string color;            // empty: the script's palette
 };
 

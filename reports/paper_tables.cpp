@@ -115,6 +115,7 @@ PaperTables load_paper_tables(const std::string& dir) {
   p.table8 = read_csv(dir + "/table8_tower_layers.csv");
   p.table10 = read_csv(dir + "/table10_afsa_runs.csv");
   p.table11 = read_csv(dir + "/table11_tower_actuator_count.csv");
+  p.figure8 = read_csv(dir + "/figure8_afsa_stages.csv");
   return p;
 }
 

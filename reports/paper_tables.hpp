@@ -33,6 +33,7 @@ struct PaperTables {
   CsvTable table8;   // tower layers
   CsvTable table10;  // AFSA runs
   CsvTable table11;  // tower actuator count
+  CsvTable figure8;  // tower AFSA stages: best placement per generation, plotted node
 };
 // `dir` is assets/paper-tables of the source tree.
 PaperTables load_paper_tables(const std::string& dir);

@@ -8,8 +8,10 @@
 #include "reports/html_table.hpp"
 #include "reports/motion_html.hpp"
 #include "reports/paper_comparison.hpp"
+#include "reports/paper_figures.hpp"
 #include "reports/paper_findings.hpp"
 #include "reports/plant_comparison_table.hpp"
+#include "reports/reconstruction_gap.hpp"
 #include "reports/player_frames.hpp"
 #include "reports/validity_summary.hpp"
 #include "reports/view3d.hpp"
@@ -360,6 +362,7 @@ class Page {
     s += plant_part(st, base);
     s += histories_part(st, base);
     s += optimization_part(st, base);
+    if (st.paper_role == kRoleTower) s += paper_figures_part(st, base);
     s += view3d_part(st, base);
     s += frames_part(st, base);
     return s + "</section>\n";
@@ -577,6 +580,37 @@ class Page {
     return s + "</section>\n";
   }
 
+  // The paper's Figures 8 (the AFSA stages) and 9 (displacement against the
+  // actuator forces) on our tower's runs.
+  std::string paper_figures_part(const StructureReport& st, const std::string& base) {
+    const Figure8Stages f8 = figure8_stages(st, assets_.paper);
+    const int primary = st.primary_case;
+    if (f8.ours.empty() && f8.paper.empty() && primary < 0) return "";
+    std::string s = section_open(base + "-figures-8-9", "The paper's Figures 8 and 9 on our model", 2);
+    s += "<div class=\"chart-grid\">";
+    const std::string node = std::to_string(f8.node);
+    if (f8.search) {
+      ChartSpec c = figure8_chart(next_id("chart"), st, f8.ours, f8.node,
+                                  "Node " + node + ": our AFSA bulletin at the paper's generations");
+      if (!c.series.empty())
+        s += chart(c, "Counterpart of the paper's Figure 8 with our search (" + search_title(*f8.search) +
+                          "): the best placement at each generation the paper shows, run with FMPC. " +
+                          figure8_note(st, f8.ours, f8.node, "Ours"));
+    }
+    ChartSpec p = figure8_chart(next_id("chart"), st, f8.paper, f8.node,
+                                "Node " + node + ": the paper's AFSA bulletin, run on our model");
+    if (!p.series.empty())
+      s += chart(p, "The placements the paper's AFSA run held at those generations (section 5.2), run with FMPC on "
+                    "our model. " + figure8_note(st, f8.paper, f8.node, "The paper's placements"));
+    if (primary >= 0)
+      for (int n : figure9_nodes(assets_.paper)) {
+        ChartSpec c = displacement_force_chart(next_id("chart"), st.cases[primary], n);
+        if (!c.series.empty()) s += chart(c, figure9_caption(st.cases[primary], n));
+      }
+    s += "</div>";
+    return s + "</section>\n";
+  }
+
   // The certified optimum for o's actuator count: from o itself or from
   // another search of the same structure and count that enumerated every
   // placement (same model, same eq. 40 objective).
@@ -710,19 +744,59 @@ class Page {
     s += "<p>Each table is headed with the paper's table number; for every quantity the paper's value, ours and the "
          "difference (ours - paper). The paper gives no node coordinates, so our structures are reconstructions "
          "(see each model's provenance): differences measure the reconstruction as much as the method.</p>";
+    const std::vector<ReconstructionGap> gaps = reconstruction_gaps(in_, assets_.paper);
+    s += section_open("reconstruction-gap", "What the gaps come from", 2);
+    s += reconstruction_gap_table(gaps, "reconstruction-gap-table").to_html();
+    s += gaps_html(gaps, {kRoleStandardBeam, kRoleClusteredBeam, kRoleTower}, true) + "</section>\n";
     const HtmlTable tables[] = {table4(in_, assets_.paper), table5(in_, assets_.paper), table8(in_, assets_.paper),
                                 table10(in_, assets_.paper), table11(in_, assets_.paper)};
     const char* ids[] = {"table-4", "table-5", "table-8", "table-10", "table-11"};
     const char* titles[] = {"Table 4: beams, max displacement per node", "Table 5: beams, actuator policies",
                             "Table 8: tower layers", "Table 10: AFSA runs", "Table 11: actuator count"};
+    const std::vector<std::string> beams{kRoleStandardBeam, kRoleClusteredBeam}, tower{kRoleTower};
     for (int i = 0; i < 5; ++i) {
       s += section_open(ids[i], titles[i], 2) + tables[i].to_html();
+      if (i <= 1) s += gaps_html(gaps, beams, i == 0);
+      if (i == 2 || i == 4) s += gaps_html(gaps, tower, false);
+      if (i == 3) s += objective_gap_html();
       if (i == 4)
         s += chart(control_rate_chart(next_id("chart"), in_, assets_.paper),
                    "Control rate of nodes 15, 13 and 18 with the best placement per actuator count; dashed: the paper.");
       s += "</section>\n";
     }
     return s + "</section>\n";
+  }
+
+  // The gap sentences of the listed roles (with the beams against each
+  // other when asked), under a paper table.
+  static std::string gaps_html(const std::vector<ReconstructionGap>& gaps, const std::vector<std::string>& roles,
+                               bool with_beams) {
+    std::string s;
+    for (const auto& g : gaps)
+      if (std::find(roles.begin(), roles.end(), g.role) != roles.end())
+        s += "<p class=\"gap\" data-gap=\"" + escape_html(g.role) + "\">" + escape_html(gap_sentence(g)) + "</p>";
+    const std::string b = with_beams ? beams_sentence(gaps) : std::string();
+    if (!b.empty()) s += "<p class=\"gap\" data-gap=\"beams\">" + escape_html(b) + "</p>";
+    return s;
+  }
+
+  // Table 10's objective against the paper's, beside the tower's
+  // uncontrolled peak ratio (eq. 40 adds every observed node's peak and mean).
+  std::string objective_gap_html() const {
+    const StructureReport* tower = in_.by_role(kRoleTower);
+    if (!tower) return "";
+    const Headline h = headline(*tower, assets_.paper);
+    if (h.rows.size() < 6) return "";
+    const HeadlineRow& objective = h.rows.back();
+    const HeadlineRow& peak = h.rows.front();
+    if (!std::isfinite(objective.ours) || !std::isfinite(objective.paper)) return "";
+    return "<p class=\"gap\" data-gap=\"objective\">" +
+           escape_html("Our best eq. 40 objective is " + fixed(objective.ours / objective.paper, 2) +
+                       " times the paper's best; our uncontrolled top node moves " + fixed(peak.ours / peak.paper, 2) +
+                       " times as far as the paper's. Eq. 40 adds every observed node's peak and mean displacement "
+                       "over the run, so it scales with the structure's flexibility (What the gaps come from) and "
+                       "with the run's length.") +
+           "</p>";
   }
 
   std::string metadata() {

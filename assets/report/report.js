@@ -31,6 +31,11 @@
     if (s.style === "dashed") o.dash = [6, 4];
     if (s.style === "step") o.paths = uPlot.paths.stepped({ align: 1 });
     o.points = { show: s.style === "points" || count <= 40, size: 5 };
+    // A cloud of (x, y) samples (x sorted, e.g. displacement against force): points only.
+    if (s.style === "scatter") {
+      o.paths = function () { return null; };
+      o.points = { show: true, size: 3, fill: color };
+    }
     return o;
   }
 

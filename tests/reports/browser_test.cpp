@@ -21,9 +21,10 @@ TEST(BrowserReport, SyntheticStudyOpensCleanInChromium) {
   BrowserCheck check;
   check.report = (dir / "report.html").string();
   check.sections = {"summary", "structure-synthetic-standard-beam", "structure-synthetic-tower-optimization",
-                    "structure-synthetic-tower-frames", "structure-synthetic-tower-view3d", "paper-tables", "table-4", "table-5", "table-8",
-                    "table-10", "table-11", "metadata"};
-  check.min_charts = 34;
+                    "structure-synthetic-tower-frames", "structure-synthetic-tower-view3d",
+                    "structure-synthetic-tower-figures-8-9", "paper-tables", "reconstruction-gap", "table-4",
+                    "table-5", "table-8", "table-10", "table-11", "metadata"};
+  check.min_charts = 38;
   check.min_players = 3;
   check.min_views = 3;
   check.screenshot = (dir / "report.png").string();

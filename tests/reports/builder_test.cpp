@@ -30,6 +30,7 @@ TEST(ReportBuilder, HasEverySectionTheIssueAsksFor) {
                          "structure-synthetic-tower", "structure-synthetic-standard-beam-model",
                          "structure-synthetic-standard-beam-check", "structure-synthetic-standard-beam-histories",
                          "structure-synthetic-standard-beam-frames", "structure-synthetic-tower-optimization",
+                         "structure-synthetic-tower-figures-8-9", "reconstruction-gap",
                          "paper-tables", "table-4", "table-5", "table-8", "table-10", "table-11", "metadata"})
     EXPECT_NE(html.find(std::string("data-section=\"") + id + "\""), std::string::npos) << id;
   EXPECT_NE(html.find("Table 4:"), std::string::npos);
@@ -49,8 +50,9 @@ TEST(ReportBuilder, EveryChartHasItsDataAndHistoriesMatchTheFiles) {
   }
   EXPECT_EQ(divs, data["charts"].size());
   // beams: 8 nodes + forces + two Figure-5 charts each; tower: 4 nodes + forces
-  // + 6 convergence charts; Table 11 chart
-  EXPECT_EQ(divs, 2 * (8 + 1 + 2) + (4 + 1 + 6) + 1u);
+  // + 6 convergence charts + Figure 8 (our AFSA's one stage; none of the
+  // paper's stages is run) + Figure 9 (3 nodes); Table 11 chart
+  EXPECT_EQ(divs, 2 * (8 + 1 + 2) + (4 + 1 + 6 + 1 + 3) + 1u);
   bool found = false;
   for (const auto& [id, c] : data["charts"].items()) {
     // the title names the node and the cases in words

@@ -159,9 +159,10 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
   if (!chromium_available()) GTEST_SKIP() << "no /usr/bin/chromium: browser part skipped";
   BrowserCheck check;
   check.report = (out / "report.html").string();
-  check.sections = {"summary", "structure-standard-tensegrity-cantilever-beam", "paper-tables", "table-4",
-                    "table-5", "table-8", "table-10", "table-11", "metadata"};
-  check.min_charts = 20;
+  check.sections = {"summary", "structure-standard-tensegrity-cantilever-beam",
+                    "structure-six-layer-clustered-tensegrity-tower-figures-8-9", "paper-tables",
+                    "reconstruction-gap", "table-4", "table-5", "table-8", "table-10", "table-11", "metadata"};
+  check.min_charts = 24;
   check.min_players = 3;
   check.min_views = 3;
   check.screenshot = (dir / "paper.png").string();
