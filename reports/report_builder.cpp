@@ -515,7 +515,9 @@ class Page {
       ChartSpec c = displacement_chart(next_id("chart"), node, shown, labels, sync);
       if (c.series.empty()) continue;
       c.title = "Node " + std::to_string(node) + ": " + lower_first(list_in_words(labels));
-      s += chart(c, "Displacement of node " + std::to_string(node) + " in the observed direction.");
+      const bool figure4 = st.paper_role == kRoleStandardBeam || st.paper_role == kRoleClusteredBeam;
+      s += chart(c, std::string(figure4 ? "Counterpart of the paper's Figure 4 (the nodes of Table 4). " : "") +
+                        "Displacement of node " + std::to_string(node) + " in the observed direction.");
     }
     s += "</div>";
     if (st.primary_case >= 0) {
