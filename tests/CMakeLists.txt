@@ -15,8 +15,16 @@ function(tensegrity_test_suite name dir)
     TENSEGRITY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TENSEGRITY_CLI="$<TARGET_FILE:tensegrity>")
   add_dependencies(${name} tensegrity)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # Suites holding minute-long tests (the paper study, the browser, the kill
+  # tests) start first under ctest -j, so that no long test is left alone at
+  # the end of a run (ctest has no timings of its own on a fresh build).
+  set(cost 0)
+  if(name IN_LIST TENSEGRITY_LONG_SUITES)
+    set(cost 10)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${cost})
 endfunction()
+set(TENSEGRITY_LONG_SUITES report_tests hardening_tests)
 
 tensegrity_test_suite(solver_tests solver tensegrity_solver)
 tensegrity_test_suite(control_tests control tensegrity_solver)
@@ -47,5 +55,5 @@ find_program(TENSEGRITY_CLANGXX clang++)
 if(TENSEGRITY_CLANGXX)
   add_test(NAME Fuzz.ReadersShortRunFindsNoCrash
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --seconds 15 --jobs 1 --build-dir ${CMAKE_BINARY_DIR}/fuzz)
-  set_tests_properties(Fuzz.ReadersShortRunFindsNoCrash PROPERTIES TIMEOUT 1200)
+  set_tests_properties(Fuzz.ReadersShortRunFindsNoCrash PROPERTIES TIMEOUT 1200 COST 100)  # builds, then fuzzes: first
 endif()

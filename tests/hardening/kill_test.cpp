@@ -242,9 +242,14 @@ TEST(KillNine, PaperKilledEarlyOrMidwayKeepsTheEarlierStudyAndTheRerunCompletes)
   spit(out / "study.json", R"({"format": "tensegrity-study", "version": 1, "structures": []})");
   spit(out / "tower" / "marker", "earlier study");
   const std::string models = source_path("models");
-  const std::vector<std::string> args{"paper", "--quick", "--models", models, "--threads", "2", "--out", out.string()};
+  // Without frames: the render's own kill test covers them; the study's
+  // staging folder and its replacement of the earlier study are the same.
+  const std::vector<std::string> args{"paper", "--quick", "--no-render", "--models", models,
+                                      "--threads", "2", "--out", out.string()};
   // Early, a third of the way and mid-way through a complete run's duration.
-  const double seconds = timed_run({"paper", "--quick", "--models", models, "--threads", "2", "--out", (dir / "measured").string()}, dir);
+  const double seconds = timed_run({"paper", "--quick", "--no-render", "--models", models, "--threads", "2", "--out",
+                                    (dir / "measured").string()},
+                                   dir);
   for (const double fraction : {0.1, 0.3, 0.55}) {
     const auto delay = std::chrono::milliseconds(static_cast<long>(1000 * fraction * seconds));
     ASSERT_TRUE(run_and_kill(args, delay)) << "the quick study ended before " << delay.count() << " ms";
