@@ -141,7 +141,8 @@ std::string figure8_note(const StructureReport& tower, const std::vector<StageCu
   double worst = 0.0;
   for (const StageCurve* c : run) {
     const double peak = tower.cases[c->case_index].max_abs(node);
-    items.push_back(fixed(peak, 3) + " m (" + generations_text(c->generations) + ")");
+    items.push_back(fixed(peak, 3) + " m (" + generations_text(c->generations) + ", " + actuators_in_words(c->actuators) +
+                    ")");
     if (std::isfinite(peak) && std::isfinite(last) && last > 0.0) worst = std::max(worst, std::abs(peak / last - 1.0));
   }
   s += list_in_words(items);

@@ -103,7 +103,7 @@ TEST_F(Figures, Figure8CurvesAreTheRunsOfTheStagesWithTheUncontrolledDashed) {
     EXPECT_NEAR(c.series[2].values[k], synthetic_u(a, 1.0, c.x[k]), 1e-12);
   }
   const std::string note = figure8_note(*tower, f.ours, f.node, "Ours");
-  EXPECT_NE(note.find(fixed(synthetic_stats(a, kEarlyScale).first, 3) + " m (generation 3)"), std::string::npos) << note;
+  EXPECT_NE(note.find(fixed(synthetic_stats(a, kEarlyScale).first, 3) + " m (generation 3, nodes 6, 11, 12, 18)"), std::string::npos) << note;
   // peaks scale with the case: 0.7 / 0.5 - 1 = 40 %
   EXPECT_NE(note.find("by at most 40.0 %"), std::string::npos) << note;
   // The paper's stages: only the two that were run are drawn.
