@@ -141,7 +141,6 @@ struct FrameRenderer::Impl {
 
   void make_imgui() {
     IMGUI_CHECKVERSION();
-    ImGuiContext* previous = ImGui::GetCurrentContext();
     imgui = ImGui::CreateContext();
     ImGui::SetCurrentContext(imgui);
     ImGuiIO& io = ImGui::GetIO();
@@ -167,7 +166,6 @@ struct FrameRenderer::Impl {
     }
     if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
       throw std::runtime_error("render: Dear ImGui OpenGL3 backend failed to initialise");
-    (void)previous;
   }
 
   void upload(const std::vector<Capsule>& capsules) {

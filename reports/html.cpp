@@ -90,10 +90,6 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
-std::string data_uri(const std::string& path, const std::string& mime) {
-  return "data:" + mime + ";base64," + base64(read_text_file(path));
-}
-
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "-";
   char buf[64];

@@ -21,8 +21,7 @@ std::string escape_html(std::string_view text);
 // UTF-8 from a model file is replaced rather than thrown on.
 std::string json_for_script(const nlohmann::json& value);
 
-// A file's bytes as a data: URI (base64), e.g. for PNG frames.
-std::string data_uri(const std::string& path, const std::string& mime);
+// Bytes as base64 (the data: URIs of embedded images).
 std::string base64(std::string_view bytes);
 
 // SHA-256 of `bytes`, base64-encoded: the form a Content-Security-Policy

@@ -87,7 +87,6 @@ std::string relative_url(const std::string& path, const std::string& base_dir) {
 
 namespace {
 
-std::string nodes_text(const std::vector<int>& nodes) { return format_node_list(nodes); }
 std::string nodes_text(const std::vector<std::string>& labels) { return format_actuators(labels); }
 
 std::string number_text(double v) {
