@@ -244,7 +244,20 @@ nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s) {
   return {{"threads", a.threads},       {"fish", a.fish},   {"generations", a.generations},
           {"try_number", a.try_number}, {"step", a.step},   {"delta", a.delta},
           {"visual", a.visual},         {"congestion", a.congestion == Congestion::AsPrinted ? "as-printed" : "food-share"},
-          {"seed", a.seed},             {"plant_setup_s", setup_s}};
+          {"stall_generations", a.stall_generations},       {"seed", a.seed},
+          {"plant_setup_s", setup_s}};
+}
+
+// A search's settings as `optimize` writes them (docs/optimize-format.md):
+// with the FMPC settings and the prestress its objective was computed with.
+nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s, const Model& model) {
+  nlohmann::json j = afsa_settings(a, setup_s);
+  const ProblemOptions po = problem_options(model);
+  j["input_timing"] = input_timing_name(po.fmpc.timing);
+  j["prediction_horizon"] = po.fmpc.prediction_horizon;
+  j["control_horizon"] = po.fmpc.control_horizon;
+  j["prestress"] = prestress_mode_name(PrestressMode::AsGiven);
+  return j;
 }
 
 // The beams' AFSA-best 4-actuator placement (the paper searched only the
@@ -258,7 +271,7 @@ void search_beam(Structure& s, const AfsaOptions& a, const Log& log) {
   const int count = 4;
   OptimizeOutput out = search_description(problem, s.model_path, s.model().name, count);
   out.result = afsa_search(problem.candidate_count(), count, cache, a, Progress{});
-  out.settings = afsa_settings(a, 0.0);
+  out.settings = afsa_settings(a, 0.0, s.model());
   out.settings["store_placements_before"] = 0;
   const std::vector<std::string> best = problem.labels(out.result.best);
   out.best_run = run_json(problem, problem.run(out.result.best), best);
@@ -319,7 +332,7 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     };
     OptimizeOutput out = search_description(problem, s.model_path, s.model().name, count);
     out.result = afsa_search(n, count, cache, a, progress);
-    out.settings = afsa_settings(a, setup_s);
+    out.settings = afsa_settings(a, setup_s, s.model());
     out.settings["store_placements_before"] = store_before;  // > 0: wall time covers new placements only
     if (certify) {
       EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
