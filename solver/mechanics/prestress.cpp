@@ -462,7 +462,7 @@ std::vector<SignOffender> sign_check(const Model& model, const Eigen::VectorXd& 
 }
 
 StiffnessCheck sparse_stiffness_check(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t,
-                                      double eigenvalue_relative_tolerance) {
+                                      double eigenvalue_roundoff_multiple) {
   StiffnessCheck c;
   c.dof_count = dofs.count;
   SparseMatrix K;
@@ -486,14 +486,19 @@ StiffnessCheck sparse_stiffness_check(const Model& model, const DofMap& dofs, co
   c.evaluated = true;
   c.min_eigenvalue_N_per_m = e.min;
   c.max_eigenvalue_N_per_m = e.max;
-  c.tolerance_N_per_m = eigenvalue_relative_tolerance * std::max(std::abs(e.min), std::abs(e.max));
+  c.tolerance_N_per_m = eigenvalue_relative_tolerance(dofs.count, eigenvalue_roundoff_multiple) *
+                        std::max(std::abs(e.min), std::abs(e.max));
   // Sylvester's law of inertia: the eigenvalues at or below the tolerance.
   c.nonpositive_eigenvalue_count = eigenvalues_below(K, c.tolerance_N_per_m);
   c.positive_definite = c.nonpositive_eigenvalue_count == 0;
   return c;
 }
 
-StiffnessCheck stiffness_check(const Model& model, const Eigen::VectorXd& t, double eigenvalue_relative_tolerance) {
+double eigenvalue_relative_tolerance(int dof_count, double roundoff_multiple) {
+  return roundoff_multiple * std::max(dof_count, 1) * std::numeric_limits<double>::epsilon();
+}
+
+StiffnessCheck stiffness_check(const Model& model, const Eigen::VectorXd& t, double eigenvalue_roundoff_multiple) {
   require_size(model, t, "prestress vector");
   StiffnessCheck c;
   DofMap dofs(model);
@@ -502,7 +507,7 @@ StiffnessCheck stiffness_check(const Model& model, const Eigen::VectorXd& t, dou
     c.message = "no free DOF";
     return c;
   }
-  if (dofs.count > kDenseStiffnessCheckDofs) return sparse_stiffness_check(model, dofs, t, eigenvalue_relative_tolerance);
+  if (dofs.count > kDenseStiffnessCheckDofs) return sparse_stiffness_check(model, dofs, t, eigenvalue_roundoff_multiple);
   Eigen::MatrixXd K;
   try {
     K = stiffness(model, dofs, t);  // eq. 3 with Table 1: material + geometric parts
@@ -519,7 +524,8 @@ StiffnessCheck stiffness_check(const Model& model, const Eigen::VectorXd& t, dou
   c.evaluated = true;
   c.min_eigenvalue_N_per_m = w[0];
   c.max_eigenvalue_N_per_m = w[w.size() - 1];
-  c.tolerance_N_per_m = eigenvalue_relative_tolerance * w.cwiseAbs().maxCoeff();
+  c.tolerance_N_per_m =
+      eigenvalue_relative_tolerance(dofs.count, eigenvalue_roundoff_multiple) * w.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < w.size(); ++i)
     if (w[i] <= c.tolerance_N_per_m) ++c.nonpositive_eigenvalue_count;
   c.positive_definite = c.nonpositive_eigenvalue_count == 0;
@@ -560,13 +566,13 @@ PrestressReport check_prestress(const Model& model, const Eigen::VectorXd& t, co
   r.equilibrium = equilibrium_from(model, dofs, A, t);
   r.sign_offenders = sign_check(model, t, options.zero_force_relative_tolerance);
   r.signs_ok = r.sign_offenders.empty();
-  r.stiffness = stiffness_check(model, t, options.eigenvalue_relative_tolerance);
+  r.stiffness = stiffness_check(model, t, options.eigenvalue_roundoff_multiple);
   Svd svd(A, rank_threshold(A, options.rank_relative_tolerance));
   r.subspaces = counts_from(model, dofs, A, svd);
   if (options.compute_closest) {
     r.closest = closest_from(model, dofs, A, r.subspaces.self_stress_count, t, options);
     if (r.closest.status == SelfStressStatus::Found)
-      r.stiffness_self_equilibrated = stiffness_check(model, r.closest.prestress_N, options.eigenvalue_relative_tolerance);
+      r.stiffness_self_equilibrated = stiffness_check(model, r.closest.prestress_N, options.eigenvalue_roundoff_multiple);
   } else {
     r.closest.prestress_N = Eigen::VectorXd::Zero(t.size());
     r.closest.message = "not computed";

@@ -22,10 +22,15 @@ struct CheckOptions {
   // Singular values of the equilibrium matrix A below this times the largest
   // count as zero (rank, self-stress and mechanism counts, null spaces).
   double rank_relative_tolerance = 1e-10;
-  // Eigenvalues of K at or below this times the largest |eigenvalue| count as
-  // non-positive (zero modes computed in floating point come out at ~1e-15 of
-  // the largest; prestress-stiffened mechanisms sit many decades above).
-  double eigenvalue_relative_tolerance = 1e-9;
+  // Eigenvalues of K at or below this many times n eps max |eigenvalue| (n free
+  // DOFs, eps the double epsilon) count as non-positive: the backward-error
+  // bound of a symmetric eigensolver, |computed - exact| <= p(n) eps ||K||_2
+  // (Golub & Van Loan, sec. 8.4), within which an exact zero mode cannot be
+  // told from a positive one (they come out at 1e-17 to 1e-16 of the largest).
+  // A fixed relative tolerance is not scale aware: the smallest elastic
+  // eigenvalue of a slender structure (tower, cantilever beam) falls as the
+  // fourth power of its length (docs/prestress-checks.md).
+  double eigenvalue_roundoff_multiple = 1.0;
   // |t_e| at or below this times max |t| counts as zero force in the sign check.
   double zero_force_relative_tolerance = 1e-12;
   // Closest self-equilibrated prestress: augmented-Lagrangian outer iterations
@@ -73,7 +78,7 @@ struct StiffnessCheck {
   int dof_count = 0;                     // free DOFs
   double min_eigenvalue_N_per_m = 0.0;   // of K (not mass-normalized)
   double max_eigenvalue_N_per_m = 0.0;
-  double tolerance_N_per_m = 0.0;        // eigenvalue_relative_tolerance * max |eigenvalue|
+  double tolerance_N_per_m = 0.0;        // eigenvalue_tolerance(dof_count, roundoff multiple) * max |eigenvalue|
   int nonpositive_eigenvalue_count = 0;  // eigenvalues <= tolerance_N_per_m
   bool positive_definite = false;
 };
@@ -154,7 +159,10 @@ EquilibriumCheck equilibrium_check(const Model& model, const Eigen::VectorXd& t)
 std::vector<SignOffender> sign_check(const Model& model, const Eigen::VectorXd& t,
                                      double zero_force_relative_tolerance = 1e-12);
 StiffnessCheck stiffness_check(const Model& model, const Eigen::VectorXd& t,
-                               double eigenvalue_relative_tolerance = 1e-9);
+                               double eigenvalue_roundoff_multiple = 1.0);
+// The relative eigenvalue tolerance of a stiffness check over n free DOFs:
+// roundoff_multiple * n * eps (see CheckOptions::eigenvalue_roundoff_multiple).
+double eigenvalue_relative_tolerance(int dof_count, double roundoff_multiple = 1.0);
 SubspaceCounts subspace_counts(const Model& model, double rank_relative_tolerance = 1e-10);
 // Orthonormal basis (columns) of the self-stress space null(A), per element.
 Eigen::MatrixXd self_stress_basis(const Model& model, double rank_relative_tolerance = 1e-10);

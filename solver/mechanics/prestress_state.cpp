@@ -117,7 +117,8 @@ PrestressState settled(const Model& model, const SettleOptions& o) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K, Eigen::EigenvaluesOnly);
   out.min_tangent_eigenvalue_N_per_m = eig.eigenvalues()[0];
   const double largest_eig = eig.eigenvalues().cwiseAbs().maxCoeff();
-  if (!(out.min_tangent_eigenvalue_N_per_m > 1e-9 * largest_eig))
+  if (!(out.min_tangent_eigenvalue_N_per_m >
+        eigenvalue_relative_tolerance(static_cast<int>(K.rows())) * largest_eig))  // check's stability rule
     fail("the settled equilibrium is not stable (a mechanism: smallest tangent eigenvalue " +
          std::to_string(out.min_tangent_eigenvalue_N_per_m) + " N/m)");
 

@@ -14,7 +14,7 @@ void require_free_dof(const Model& model) {
 
 void refuse_mechanism(const Model& model, const Eigen::VectorXd& prestress, const std::string& override_flag) {
   require_free_dof(model);
-  const StiffnessCheck s = stiffness_check(model, prestress, CheckOptions{}.eigenvalue_relative_tolerance);
+  const StiffnessCheck s = stiffness_check(model, prestress, CheckOptions{}.eigenvalue_roundoff_multiple);
   if (s.positive_definite) return;
   std::string reason;
   if (!s.evaluated) {

@@ -159,23 +159,21 @@ ExtremeEigenvalues extreme_eigenvalues(const SparseMatrix& A) {
   top.compute(Spectra::SortRule::LargestAlge, 10000, 1e-10);
   if (top.info() != Spectra::CompInfo::Successful) return e;
   e.max = top.eigenvalues()[0];
-  // The lowest: shift-invert just below zero when A is positive definite (the
-  // eigenvalue nearest the shift is then the smallest), else Lanczos on A.
+  // The lowest: shift-invert about a shift below every eigenvalue (found by
+  // inertia: no negative pivot of A - sigma I), so that the eigenvalue
+  // nearest the shift is the smallest. Just below zero when A is positive
+  // definite; further down, a decade at a time, when it is not (Lanczos on A
+  // itself converges too slowly on a cluster of near-zero modes).
   const double scale = std::max(A.diagonal().cwiseAbs().mean(), 1e-300);
-  if (eigenvalues_below(A, 0.0) == 0) {
-    ShiftInvert op(A);
-    Spectra::SymEigsShiftSolver<ShiftInvert> low(op, 1, ncv, -1e-8 * scale);
-    low.init();
-    low.compute(Spectra::SortRule::LargestMagn, 10000, 1e-10);
-    if (low.info() != Spectra::CompInfo::Successful) return e;
-    e.min = low.eigenvalues()[0];
-  } else {
-    Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> low(prod, 1, std::min(n, 80));
-    low.init();
-    low.compute(Spectra::SortRule::SmallestAlge, 100000, 1e-10);
-    if (low.info() != Spectra::CompInfo::Successful) return e;
-    e.min = low.eigenvalues()[0];
-  }
+  double sigma = -1e-8 * scale;
+  for (int i = 0; i < 40 && eigenvalues_below(A, sigma) != 0; ++i) sigma *= 10.0;
+  if (eigenvalues_below(A, sigma) != 0) return e;
+  ShiftInvert op(A);
+  Spectra::SymEigsShiftSolver<ShiftInvert> low(op, 1, ncv, sigma);
+  low.init();
+  low.compute(Spectra::SortRule::LargestMagn, 10000, 1e-10);
+  if (low.info() != Spectra::CompInfo::Successful) return e;
+  e.min = low.eigenvalues()[0];
   e.found = true;
   return e;
 }

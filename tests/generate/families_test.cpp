@@ -5,6 +5,7 @@
 #include "solver/generate/families.hpp"
 #include "solver/mechanics/mechanics.hpp"
 #include "solver/mechanics/prestress.hpp"
+#include "solver/mechanics/sparse_mechanics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -188,6 +189,55 @@ TEST(GenerateScale, LargeTowerAndTenThousandDofGridAreSelfEquilibrated) {
   EXPECT_LT(grid.report.residual_relative, 1e-12);
   EXPECT_EQ(grid.report.sign_offender_count, 0);
   EXPECT_FALSE(grid.report.stability_checked);  // left to check: dense eigenvalues at this size
+}
+
+// The smallest elastic eigenvalue of a slender structure falls as the fourth
+// power of its length (min / max eigenvalue 7e-10 for the 48-layer tower,
+// 1e-11 clustered, 2e-11 for the 48-unit beam), so stability is judged
+// against the round-off of the eigenvalues (n eps max |eigenvalue|), not a
+// fixed fraction of the largest. The independent truth is Sylvester's law of
+// inertia: K's LDL^T factors have no negative pivot. The same tolerance still
+// finds the exact zero modes: held at one node, the structure keeps its three
+// rigid rotations.
+void expect_stable_and_rotations_found(const Model& model, const std::string& what) {
+  SCOPED_TRACE(what);
+  const Eigen::VectorXd t = given_prestress(model);
+  const StiffnessCheck s = stiffness_check(model, t);
+  ASSERT_TRUE(s.evaluated) << s.message;
+  const DofMap dofs(model);
+  EXPECT_EQ(eigenvalues_below(sparse_stiffness(model, dofs, t), 0.0), 0);
+  EXPECT_GT(s.min_eigenvalue_N_per_m, s.tolerance_N_per_m);
+  EXPECT_TRUE(s.positive_definite) << "min eigenvalue " << s.min_eigenvalue_N_per_m << " N/m, tolerance "
+                                   << s.tolerance_N_per_m;
+  Model held = model;
+  const int anchor = [&] {
+    for (size_t n = 0; n < held.nodes.size(); ++n)
+      if (held.fixed[n][0] && held.fixed[n][1] && held.fixed[n][2]) return static_cast<int>(n);
+    return -1;
+  }();
+  ASSERT_GE(anchor, 0);
+  for (size_t n = 0; n < held.nodes.size(); ++n)
+    if (static_cast<int>(n) != anchor) held.fixed[n] = {false, false, false};
+  const StiffnessCheck h = stiffness_check(held, t);
+  ASSERT_TRUE(h.evaluated) << h.message;
+  EXPECT_EQ(h.nonpositive_eigenvalue_count, 3);
+  EXPECT_FALSE(h.positive_definite);
+}
+
+TEST(GenerateScale, SlenderTowersAndBeamsAreStableUnderTheirPrestress) {
+  for (bool clustered : {false, true}) {
+    TowerParams t;
+    t.layers = 48;
+    t.clustered = clustered;
+    expect_stable_and_rotations_found(load(finish_model("tower", tower_family(t), {}, "tower48.json")),
+                                      clustered ? "48-layer clustered tower" : "48-layer tower");
+  }
+  BeamParams b;
+  b.units = 48;  // 720 free DOFs: the sparse stiffness check
+  expect_stable_and_rotations_found(load(finish_model("beam", beam_family(b), {}, "beam48.json")), "48-unit beam");
+  PrismParams p;
+  p.struts = 60;
+  expect_stable_and_rotations_found(load(finish_model("prism", prism_family(p), {}, "prism60.json")), "60-strut prism");
 }
 
 }  // namespace
