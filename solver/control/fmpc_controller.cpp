@@ -71,16 +71,16 @@ FmpcController::FmpcController(const FmpcDesign& design, const UnitResponses& ac
   // First block row of Kbar = (G^T Q G + R)^-1 G^T Q F (eqs. 28, 30, 31):
   // with Z = H^-1 E_first, Kfirst = Q (G Z)^T F.
   const Eigen::MatrixXd Z = llt_.solve(Eigen::MatrixXd::Identity(Nc * m, m));
-  Kfirst_d_ = o.Q * (G_ * Z).transpose() * design.F();
+  Kfirst_d_ = design.transposed_product(G_ * Z, o.Q);
   if (sat_.active() && sat_.mode == SaturationMode::Qp) {
-    Gq_d_ = o.Q * G_.transpose() * design.F();
+    Gq_d_ = design.transposed_product(G_, o.Q);
     hi_ = sat_.limit.replicate(Nc, 1);
     lo_ = -hi_;
   }
 }
 
 Eigen::MatrixXd FmpcController::Kbar() const {
-  return llt_.solve(Q_ * G_.transpose() * design_.F());
+  return llt_.solve(design_.transposed_product(G_, Q_));
 }
 
 void FmpcController::bind(const StateBasis& plant) {

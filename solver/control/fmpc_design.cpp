@@ -35,22 +35,51 @@ FmpcDesign::FmpcDesign(const LinearDynamics& dynamics, const Eigen::MatrixXd& Sb
     Sz_.leftCols(r) = Sbar.leftCols(n) * *b.shapes;
     Sz_.rightCols(r) = Sbar.rightCols(n) * *b.shapes;
   }
-  if (o_.timing == InputTiming::Hold) {
-    F_.resize(Np * xi_, 2 * r);
-    Eigen::MatrixXd R = Sz_;
-    for (int k = 1; k <= Np; ++k) {  // eq. 34: y_k = S^ h^k f1 x0
-      d_.right_multiply(R);
-      F_.middleRows((k - 1) * xi_, xi_) = R;
-    }
-  } else {
-    F_.resize(Np * xi_, 3 * r);
-    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(xi_, 3 * r);  // S^ = [Sbar 0] (eq. 24)
-    R.leftCols(2 * r) = Sz_;
-    for (int k = 1; k <= Np; ++k) {  // y_k = S^ h^k v0
-      d_.right_multiply3(R);
-      F_.middleRows((k - 1) * xi_, xi_) = R;
-    }
+  if (d_.truncated()) return;  // F is formed block by block when needed
+  F_.resize(Np * xi_, state_size());
+  Eigen::MatrixXd R = first_block_state();
+  for (int k = 1; k <= Np; ++k) {  // eq. 34: y_k = S^ h^k f1 x0 (held input) or S^ h^k v0 (next-sample)
+    next_block(R);
+    F_.middleRows((k - 1) * xi_, xi_) = R;
   }
+}
+
+Eigen::MatrixXd FmpcDesign::first_block_state() const {
+  if (o_.timing == InputTiming::Hold) return Sz_;
+  const int r = d_.size();
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(xi_, 3 * r);  // S^ = [Sbar 0] (eq. 24)
+  R.leftCols(2 * r) = Sz_;
+  return R;
+}
+
+void FmpcDesign::next_block(Eigen::MatrixXd& R) const {
+  if (o_.timing == InputTiming::Hold)
+    d_.right_multiply(R);
+  else
+    d_.right_multiply3(R);
+}
+
+Eigen::MatrixXd FmpcDesign::F() const {
+  if (F_.size() || o_.prediction_horizon < 1) return F_;
+  Eigen::MatrixXd F(o_.prediction_horizon * xi_, state_size());
+  Eigen::MatrixXd R = first_block_state();
+  for (int k = 1; k <= o_.prediction_horizon; ++k) {
+    next_block(R);
+    F.middleRows((k - 1) * xi_, xi_) = R;
+  }
+  return F;
+}
+
+Eigen::MatrixXd FmpcDesign::transposed_product(const Eigen::MatrixXd& W, double scale) const {
+  if (W.rows() != o_.prediction_horizon * xi_) throw std::invalid_argument("W must have Np xi rows");
+  if (F_.size()) return scale * W.transpose() * F_;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(W.cols(), state_size());
+  Eigen::MatrixXd R = first_block_state();
+  for (int k = 1; k <= o_.prediction_horizon; ++k) {
+    next_block(R);
+    out.noalias() += W.middleRows((k - 1) * xi_, xi_).transpose() * R;
+  }
+  return scale * out;
 }
 
 UnitResponses FmpcDesign::responses(const Eigen::MatrixXd& patterns) const {

@@ -38,8 +38,13 @@ class FmpcDesign {
   const FmpcOptions& options() const { return o_; }
   int outputs() const { return xi_; }
   // Columns of F: 2r (hold) or 3r (next-sample), in the dynamics' basis.
-  int state_size() const { return static_cast<int>(F_.cols()); }
-  const Eigen::MatrixXd& F() const { return F_; }
+  int state_size() const { return (o_.timing == InputTiming::Hold ? 2 : 3) * d_.size(); }
+  // F itself: stored on the full path; formed on demand on the truncated path
+  // (docs/modal-truncation.md), where it is Np xi x 2k and only products with
+  // it are needed.
+  Eigen::MatrixXd F() const;
+  // scale W^T F for W (Np xi x c), by recursion over the horizon when F is not stored.
+  Eigen::MatrixXd transposed_product(const Eigen::MatrixXd& W, double scale) const;
   // Unit responses of input patterns (n x c: force on the free DOFs per unit input).
   UnitResponses responses(const Eigen::MatrixXd& patterns) const;
 
@@ -48,7 +53,10 @@ class FmpcDesign {
   FmpcOptions o_;
   int xi_ = 0;
   Eigen::MatrixXd Sz_;  // xi x 2r: outputs in basis coordinates
-  Eigen::MatrixXd F_;
+  Eigen::MatrixXd F_;   // empty on the truncated path
+  // Block k of F (k = 1..Np) by recursion: R <- R h, R starting at S^.
+  Eigen::MatrixXd first_block_state() const;
+  void next_block(Eigen::MatrixXd& R) const;
 };
 
 }  // namespace tensegrity

@@ -3,9 +3,51 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace tensegrity {
+
+namespace {
+
+// P = Q W with Q orthonormal (n x p), when P's columns span at most max_rank
+// directions: a model's load history is a few spatial patterns (one per
+// load) times their time functions. Column-pivoted Gram-Schmidt (twice
+// orthogonalized), then P - Q W verified column by column at round-off;
+// false when the rank is larger or the check fails.
+bool low_rank_columns(const Eigen::MatrixXd& P, int max_rank, Eigen::MatrixXd& Q, Eigen::MatrixXd& W) {
+  const Eigen::Index n = P.rows(), N = P.cols();
+  const Eigen::VectorXd norms = P.colwise().norm().transpose();
+  const double largest = N ? norms.maxCoeff() : 0.0;
+  Q.resize(n, 0);
+  W.resize(0, N);
+  if (!(largest > 0.0)) return true;
+  Eigen::VectorXd left2 = norms.cwiseAbs2();  // squared norm of each column outside span(Q)
+  std::vector<Eigen::VectorXd> basis;
+  while (static_cast<int>(basis.size()) <= max_rank) {
+    Eigen::Index j;
+    if (std::sqrt(std::max(left2.maxCoeff(&j), 0.0)) <= 1e-6 * largest) break;
+    if (static_cast<int>(basis.size()) == max_rank) return false;
+    Eigen::VectorXd q = P.col(j);
+    for (int pass = 0; pass < 2; ++pass)
+      for (const Eigen::VectorXd& b : basis) q -= b.dot(q) * b;
+    const double qn = q.norm();
+    if (!(qn > 0.0)) break;
+    q /= qn;
+    const Eigen::RowVectorXd w = q.transpose() * P;
+    left2 -= w.transpose().cwiseAbs2();
+    left2(j) = 0.0;
+    basis.push_back(q);
+  }
+  Q.resize(n, static_cast<Eigen::Index>(basis.size()));
+  for (size_t b = 0; b < basis.size(); ++b) Q.col(static_cast<Eigen::Index>(b)) = basis[b];
+  W = Q.transpose() * P;
+  const Eigen::VectorXd error = (P - Q * W).colwise().norm().transpose();
+  return error.size() == 0 || error.maxCoeff() <= 1e-13 * largest;
+}
+
+}  // namespace
 
 LinearDynamics::LinearDynamics(const LinearSystem& system, bool allow_modal) : system_(system) {
   system_.structure.validate();
@@ -61,8 +103,31 @@ LinearDynamics::LinearDynamics(const LinearSystem& system, const TruncatedModes&
   const Eigen::VectorXd c = (t.a0 + t.a1 * t.modes.omega2.array()).matrix();
   set_modes(t.modes.shapes, t.modes.omega2, c);
   residual_ = t.residual;
-  set_load();
-  if (residual_) residual_load_ = residual_->apply(system_.load);
+  // The load's forcing and static residual from its few spatial patterns
+  // (P = Q W): Phi^T P = (Phi^T Q) W and R P = (R Q) W, one solve per pattern.
+  Eigen::MatrixXd Q, W;
+  if (!low_rank_columns(system_.load, 64, Q, W)) {
+    set_load();
+    if (residual_) residual_load_ = residual_->apply(system_.load);
+    return;
+  }
+  const int N = steps();
+  basis_.dofs = n_;
+  gload_ = to_basis(Q) * W;
+  D_ = start_map(gload_.leftCols(N)) + end_map(gload_.rightCols(N));
+  if (residual_) {
+    residual_patterns_ = residual_->apply(Q);
+    load_weights_ = W;
+    load_factored_ = true;
+    residual_load_ = residual_patterns_ * W;
+  }
+}
+
+Eigen::MatrixXd LinearDynamics::project_residual_load(const Eigen::MatrixXd& rows) const {
+  if (!residual_) return Eigen::MatrixXd();
+  if (load_factored_)
+    return (rows * residual_patterns_) * load_weights_;
+  return rows * residual_load_;
 }
 
 void LinearDynamics::set_modes(const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2, const Eigen::VectorXd& c) {

@@ -58,6 +58,9 @@ class LinearDynamics {
   // displacement q = P eta + R f, and R L1 p(t_k) for every sample (n x (N + 1)).
   const StaticResidual* residual() const { return residual_.get(); }
   const Eigen::MatrixXd& residual_load() const { return residual_load_; }
+  // rows (c x n) times R L1 p(t_k): c x (N + 1), through the load's spatial
+  // patterns when it has few (truncated path), without the n x (N + 1) product.
+  Eigen::MatrixXd project_residual_load(const Eigen::MatrixXd& rows) const;
 
   // Forces (n x c) in basis coordinates: Phi^T f, or f.
   Eigen::MatrixXd to_basis(const Eigen::MatrixXd& f) const;
@@ -88,6 +91,8 @@ class LinearDynamics {
   Eigen::MatrixXd gload_, D_;
   std::shared_ptr<const StaticResidual> residual_;
   Eigen::MatrixXd residual_load_;
+  Eigen::MatrixXd residual_patterns_, load_weights_;  // residual_load_ = residual_patterns_ load_weights_
+  bool load_factored_ = false;
   void set_modes(const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega2, const Eigen::VectorXd& c);
   void set_load();
   // Modal: per-mode coefficients, column j = entry of the 2x2 / 3x3 block.

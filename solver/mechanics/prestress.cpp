@@ -2,6 +2,7 @@
 
 #include "solver/mechanics/mechanics.hpp"
 #include "solver/mechanics/sparse_mechanics.hpp"
+#include "solver/mechanics/sparse_prestress.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -279,10 +280,10 @@ class ConeProjector {
   int max_outer_;
 };
 
-EquilibriumCheck equilibrium_from(const Model& model, const DofMap& dofs, const Eigen::MatrixXd& A,
-                                  const Eigen::VectorXd& t) {
+// r = A t, the out-of-balance force on the free DOFs.
+EquilibriumCheck equilibrium_from_residual(const Model& model, const DofMap& dofs, const Eigen::VectorXd& r,
+                                           const Eigen::VectorXd& t) {
   EquilibriumCheck c;
-  Eigen::VectorXd r = A * t;
   c.residual_norm_N = r.size() ? r.norm() : 0.0;
   c.max_member_force_N = t.size() ? t.lpNorm<Eigen::Infinity>() : 0.0;
   for (size_t n = 0; n < model.nodes.size(); ++n) {
@@ -304,6 +305,11 @@ EquilibriumCheck equilibrium_from(const Model& model, const DofMap& dofs, const 
   }
   c.residual_relative = c.max_member_force_N > 0 ? c.residual_max_N / c.max_member_force_N : 0.0;
   return c;
+}
+
+EquilibriumCheck equilibrium_from(const Model& model, const DofMap& dofs, const Eigen::MatrixXd& A,
+                                  const Eigen::VectorXd& t) {
+  return equilibrium_from_residual(model, dofs, A * t, t);
 }
 
 // Rigid-body motions (3 translations, 3 rotations about the centroid) that
@@ -334,23 +340,30 @@ int rigid_body_modes(const Model& model, const DofMap& dofs) {
   const double tol = 1e-9 * largest_singular_value(R);
   Eigen::MatrixXd allowed = Rf.rows() ? Svd(Rf, tol).null_space() : Eigen::MatrixXd::Identity(6, 6);
   if (allowed.cols() == 0) return 0;
-  return Svd(Rr * allowed, tol).rank;
+  // The rank from the singular values alone (a full U of Rr would be free DOFs squared).
+  const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(Rr * allowed).singularValues();
+  return static_cast<int>((sv.array() > tol).count());
 }
 
-SubspaceCounts counts_from(const Model& model, const DofMap& dofs, const Eigen::MatrixXd& A, const Svd& svd) {
+SubspaceCounts counts_from_rank(const Model& model, const DofMap& dofs, int rows, int cols, int rank,
+                                double largest_singular_value, double smallest_singular_value) {
   SubspaceCounts c;
-  c.free_dof_count = static_cast<int>(A.rows());
-  c.element_count = static_cast<int>(A.cols());
-  c.equilibrium_matrix_rank = svd.rank;
-  if (svd.sigma.size()) {
-    c.largest_singular_value = svd.sigma[0];
-    c.smallest_singular_value = svd.sigma[svd.sigma.size() - 1];
-  }
-  c.self_stress_count = c.element_count - svd.rank;
-  c.mechanism_count = c.free_dof_count - svd.rank;
+  c.free_dof_count = rows;
+  c.element_count = cols;
+  c.equilibrium_matrix_rank = rank;
+  c.largest_singular_value = largest_singular_value;
+  c.smallest_singular_value = smallest_singular_value;
+  c.self_stress_count = c.element_count - rank;
+  c.mechanism_count = c.free_dof_count - rank;
   c.rigid_body_mode_count = rigid_body_modes(model, dofs);
   c.internal_mechanism_count = c.mechanism_count - c.rigid_body_mode_count;
   return c;
+}
+
+SubspaceCounts counts_from(const Model& model, const DofMap& dofs, const Eigen::MatrixXd& A, const Svd& svd) {
+  const bool any = svd.sigma.size() > 0;
+  return counts_from_rank(model, dofs, static_cast<int>(A.rows()), static_cast<int>(A.cols()), svd.rank,
+                          any ? svd.sigma[0] : 0.0, any ? svd.sigma[svd.sigma.size() - 1] : 0.0);
 }
 
 double rank_threshold(const Eigen::MatrixXd& A, double relative) { return relative * largest_singular_value(A); }
@@ -419,6 +432,69 @@ ClosestSelfStress closest_from(const Model& model, const DofMap& dofs, const Eig
                   "the closest self-equilibrated prestress did not converge to a KKT point after " +
                       std::to_string(p.outer_iterations) + " augmented-Lagrangian iterations (best attempt kept)");
   if (p.x.lpNorm<Eigen::Infinity>() <= options.kkt_relative_tolerance)
+    return finish(SelfStressStatus::ClosestIsZero,
+                  "sign-feasible self-stresses exist, but the given prestress opposes all of them: the closest "
+                  "one is zero");
+  return finish(SelfStressStatus::Found, "closest self-equilibrated prestress found");
+}
+
+// Large structures: the projection of t0 onto null(A). It is the closest
+// self-equilibrated prestress exactly when it keeps every sign (the KKT
+// conditions hold with no bound active); otherwise the sign-constrained
+// search is the dense one above, not run at this size.
+ClosestSelfStress sparse_closest_from(const Model& model, const DofMap& dofs, const SparseMatrix& A,
+                                      int self_stress_count, double largest_singular_value, const Eigen::VectorXd& t0,
+                                      const CheckOptions& options) {
+  ClosestSelfStress r;
+  const Eigen::Index ne = A.cols();
+  r.prestress_N = Eigen::VectorXd::Zero(ne);
+  auto finish = [&](SelfStressStatus status, std::string message) {
+    r.status = status;
+    r.message = std::move(message);
+    r.change_N = r.prestress_N - t0;
+    r.max_abs_change_N = ne ? r.change_N.lpNorm<Eigen::Infinity>() : 0.0;
+    r.change_norm_N = r.change_N.norm();
+    r.relative_change = t0.norm() > 0 ? r.change_norm_N / t0.norm() : 0.0;
+    r.equilibrium = equilibrium_from_residual(model, dofs, A * r.prestress_N, r.prestress_N);
+    return r;
+  };
+  if (self_stress_count == 0)
+    return finish(SelfStressStatus::NoSelfStress,
+                  "no self-equilibrated prestress: the equilibrium matrix has full column rank in this "
+                  "geometry (no self-stress state at all)");
+  const double scale = t0.size() ? t0.lpNorm<Eigen::Infinity>() : 0.0;
+  if (!(scale > 0))
+    return finish(SelfStressStatus::NotComputed,
+                  "not computed: the given prestress is zero, and above " + std::to_string(kDenseStiffnessCheckDofs) +
+                      " free DOFs only the projection of the given prestress is tried");
+  const NullSpaceProjection p = project_on_self_stresses(A, t0 / scale, largest_singular_value);
+  if (!p.solved) return finish(SelfStressStatus::NotConverged, "the sparse least-squares projection failed");
+  const Eigen::VectorXd s = sign_vector(model);
+  const Eigen::VectorXd stationarity = p.t - t0 / scale + SparseMatrix(A.transpose()) * p.multipliers;
+  r.kkt_stationarity_N = (ne ? stationarity.lpNorm<Eigen::Infinity>() : 0.0) * scale;
+  r.kkt_sign_violation_N = std::max(0.0, -(s.cwiseProduct(p.t)).minCoeff()) * scale;
+  r.kkt_min_bound_multiplier_N = 0.0;
+  const double tol = options.kkt_relative_tolerance * scale;
+  if (r.kkt_sign_violation_N > tol) {
+    int wrong = 0;
+    for (Eigen::Index e = 0; e < ne; ++e) wrong += s[e] * p.t[e] * scale < -tol;
+    return finish(SelfStressStatus::NotComputed,
+                  "not computed: the projection of the given prestress onto the self-stresses gives " +
+                      std::to_string(wrong) + " element(s) the wrong sign, and the sign-constrained search is dense "
+                      "(run only up to " + std::to_string(kDenseStiffnessCheckDofs) + " free DOFs)");
+  }
+  r.prestress_N = p.t * scale;
+  for (Eigen::Index e = 0; e < ne; ++e)
+    if (s[e] * p.t[e] <= options.kkt_relative_tolerance * 1e-3) r.zero_elements.push_back(static_cast<int>(e));
+  r.equilibrium_multipliers_N = p.multipliers * scale;
+  r.bound_multipliers_N = Eigen::VectorXd::Zero(ne);
+  const double balance = (A * p.t).lpNorm<Eigen::Infinity>() * scale;  // A t = 0 is a constraint here, not built in
+  r.kkt_certified = r.kkt_stationarity_N <= tol && balance <= tol;
+  if (!r.kkt_certified)
+    return finish(SelfStressStatus::NotConverged, "the projection onto the self-stresses is not a KKT point "
+                                                  "(stationarity " + std::to_string(r.kkt_stationarity_N) +
+                                                  " N, out-of-balance " + std::to_string(balance) + " N)");
+  if (p.t.lpNorm<Eigen::Infinity>() <= options.kkt_relative_tolerance)
     return finish(SelfStressStatus::ClosestIsZero,
                   "sign-feasible self-stresses exist, but the given prestress opposes all of them: the closest "
                   "one is zero");
@@ -552,6 +628,37 @@ ClosestSelfStress closest_self_stress(const Model& model, const Eigen::VectorXd&
   return closest_from(model, dofs, A, static_cast<int>(A.cols()) - svd.rank, t0, options);
 }
 
+namespace {
+
+// check_prestress on the sparse equilibrium matrix; false (r untouched but for
+// what the dense path recomputes) when a sparse eigenvalue solve fails.
+bool sparse_check(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t, const CheckOptions& options,
+                  PrestressReport& r) {
+  const SparseMatrix A = sparse_equilibrium_matrix(model, dofs);
+  const SparseRank rank = sparse_rank(A, options.rank_relative_tolerance);
+  if (!rank.found) return false;
+  r.equilibrium = equilibrium_from_residual(model, dofs, A * t, t);
+  r.sign_offenders = sign_check(model, t, options.zero_force_relative_tolerance);
+  r.signs_ok = r.sign_offenders.empty();
+  r.stiffness = stiffness_check(model, t, options.eigenvalue_roundoff_multiple);
+  r.subspaces = counts_from_rank(model, dofs, static_cast<int>(A.rows()), static_cast<int>(A.cols()), rank.rank,
+                                 rank.largest_singular_value, rank.smallest_singular_value);
+  if (options.compute_closest) {
+    r.closest = sparse_closest_from(model, dofs, A, r.subspaces.self_stress_count,
+                                    rank.largest_singular_value, t, options);
+    if (r.closest.status == SelfStressStatus::Found)
+      r.stiffness_self_equilibrated = stiffness_check(model, r.closest.prestress_N, options.eigenvalue_roundoff_multiple);
+  } else {
+    r.closest.prestress_N = Eigen::VectorXd::Zero(t.size());
+    r.closest.message = "not computed";
+  }
+  if (r.stiffness_self_equilibrated.message.empty() && !r.stiffness_self_equilibrated.evaluated)
+    r.stiffness_self_equilibrated.message = "no self-equilibrated prestress to evaluate";
+  return true;
+}
+
+}  // namespace
+
 PrestressReport check_prestress(const Model& model, const CheckOptions& options) {
   return check_prestress(model, given_prestress(model), options);
 }
@@ -562,6 +669,7 @@ PrestressReport check_prestress(const Model& model, const Eigen::VectorXd& t, co
   r.element_count = static_cast<int>(model.elements.size());
   r.given_prestress_N = t;
   DofMap dofs(model);
+  if (dofs.count > kDenseStiffnessCheckDofs && sparse_check(model, dofs, t, options, r)) return r;
   Eigen::MatrixXd A = equilibrium_matrix(model, dofs);
   r.equilibrium = equilibrium_from(model, dofs, A, t);
   r.sign_offenders = sign_check(model, t, options.zero_force_relative_tolerance);

@@ -119,6 +119,22 @@ SparseMatrix sparse_stiffness(const Model& model, const DofMap& dofs, const Eige
   return from_triplets(dofs.count, dofs.count, trip);
 }
 
+SparseMatrix sparse_equilibrium_matrix(const Model& model, const DofMap& dofs) {
+  Triplets trip;
+  for (size_t e = 0; e < model.elements.size(); ++e) {
+    const auto& path = model.elements[e].path;
+    for (size_t s = 1; s < path.size(); ++s) {  // a unit tension pulls node a towards b and b towards a
+      const int a = path[s - 1], b = path[s];
+      const Eigen::Vector3d u = (model.nodes[b].xyz - model.nodes[a].xyz).normalized();
+      for (int p = 0; p < 3; ++p) {
+        if (dofs.dof[a][p] >= 0) trip.emplace_back(dofs.dof[a][p], static_cast<int>(e), u[p]);
+        if (dofs.dof[b][p] >= 0) trip.emplace_back(dofs.dof[b][p], static_cast<int>(e), -u[p]);
+      }
+    }
+  }
+  return from_triplets(dofs.count, static_cast<int>(model.elements.size()), trip);
+}
+
 SparseMatrix sparse_force_sensitivity(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t) {
   const int ne = static_cast<int>(model.elements.size());
   if (t.size() != ne) throw std::logic_error("sparse_force_sensitivity: one prestress per element");

@@ -19,6 +19,11 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // the geometric part of every segment.
 SparseMatrix sparse_stiffness(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t);
 
+// Equilibrium matrix A over the free DOFs (rows) and elements (columns), the
+// entries of equilibrium_matrix(): column e is the nodal force of a unit
+// tension in element e (eq. 3), summed over a clustered cable's segments.
+SparseMatrix sparse_equilibrium_matrix(const Model& model, const DofMap& dofs);
+
 // Element force change per unit displacement (rows as element_force_sensitivity).
 SparseMatrix sparse_force_sensitivity(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t);
 
