@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
 # Whole-process timings of the commands on generated structures of growing
 # size (docs/performance.md, "Scale"): stacked towers of L layers and one
-# structure of about 10,000 free DOFs. Prints a Markdown table (wall time and
-# peak resident memory from GNU time) and the fitted exponents t ~ DOFs^p.
+# structure of about 10,000 free DOFs (a 33 x 34 grid: a tower that tall, 834
+# layers, is so slender that its smallest stiffness eigenvalue is below the
+# round-off of the largest and check calls it singular). Prints a Markdown
+# table (wall time and peak resident memory from GNU time) and the fitted
+# exponents t ~ DOFs^p over the towers of 24 layers and more.
 #
-#   scripts/bench_scale.sh [BUILD_DIR] [--layers "6 24 48 96"] [--big-layers 834] [--modes auto]
+#   scripts/bench_scale.sh [BUILD_DIR] [--layers "6 24 48 96"] [--big "grid --rows 33 --cols 34"] [--modes auto]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=build
 LAYERS="6 24 48 96"
-BIG=834        # 12 free DOFs per layer: 10,008 free DOFs
+BIG="grid --rows 33 --cols 34"   # 10,101 free DOFs
 MODES=auto
 while [ $# -gt 0 ]; do
   case "$1" in
     --layers) LAYERS="$2"; shift 2 ;;
-    --big-layers) BIG="$2"; shift 2 ;;
+    --big) BIG="$2"; shift 2 ;;
     --modes) MODES="$2"; shift 2 ;;
     *) BUILD="$1"; shift ;;
   esac
@@ -30,12 +33,19 @@ measure() {
   awk '{printf "%s %.0f\n", $1, $2 / 1024}' "$WORK/time"
 }
 
-echo "| layers | free DOFs | modes kept | check | simulate none | simulate fmpc | peak RSS (fmpc) |"
+echo "| structure | free DOFs | modes kept | check | simulate none | simulate fmpc | peak RSS (fmpc) |"
 echo "|---|---|---|---|---|---|---|"
 : >"$WORK/fit"
-for L in $LAYERS $BIG; do
-  M="$WORK/t$L.json"
-  "$CLI" generate tower --layers "$L" --out "$M" >/dev/null
+CASES=()
+for L in $LAYERS; do CASES+=("tower --layers $L"); done
+[ -n "$BIG" ] && CASES+=("$BIG")
+i=0
+for C in "${CASES[@]}"; do
+  i=$((i + 1))
+  L=$i
+  M="$WORK/s$i.json"
+  # shellcheck disable=SC2086
+  "$CLI" generate $C --out "$M" >/dev/null
   dofs=$(python3 - "$M" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -46,15 +56,15 @@ for s in d.get("supports", []):
 print(3 * len(d["nodes"]) - fixed)
 PY
 )
-  tc="-"
-  if [ "$L" = "$BIG" ]; then check="-"; else read -r tc _ < <(measure "$CLI" check "$M" --json); check="$tc s"; fi
+  read -r tc _ < <(measure "$CLI" check "$M" --json); check="$tc s"
+  [ "$tc" = "nan" ] && check="failed" 
   read -r tn _ < <(measure "$CLI" simulate "$M" --controller none --modes "$MODES" --out "$WORK/none$L")
   read -r tf mf < <(measure "$CLI" simulate "$M" --controller fmpc --modes "$MODES" --out "$WORK/fmpc$L")
   cp "$WORK/out" "$WORK/out.fmpc"
   kept=$(sed -n 's/^linear model: \([0-9]*\) of.*/\1/p' "$WORK/out.fmpc" | head -1)
   [ -n "$kept" ] || kept="all"
-  echo "| $L | $dofs | $kept | $check | $tn s | $tf s | $mf MiB |"
-  [ "$L" -ge 24 ] && echo "$dofs $tc $tn $tf" >>"$WORK/fit" || true
+  echo "| $C | $dofs | $kept | $check | $tn s | $tf s | $mf MiB |"
+  case "$C" in tower*) [ "$dofs" -ge 288 ] && echo "$dofs $tc $tn $tf" >>"$WORK/fit" || true ;; esac
 done
 python3 - "$WORK/fit" <<'EOF'
 import math, sys
@@ -65,6 +75,6 @@ def fit(col, name):
     if len(pts) < 2: return
     mx = sum(x for x, _ in pts) / len(pts); my = sum(y for _, y in pts) / len(pts)
     p = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
-    print(f"fitted exponent ({name}, L >= 24): t ~ DOFs^{p:.2f}")
-fit(2, "simulate none"); fit(3, "simulate fmpc")
+    print(f"fitted exponent ({name}, towers of 24 layers and more): t ~ DOFs^{p:.2f}")
+fit(1, "check"); fit(2, "simulate none"); fit(3, "simulate fmpc")
 EOF
