@@ -89,39 +89,52 @@ void remove_stale_temporaries(const fs::path& final_path) {
   }
 }
 
+AtomicFileWriter::AtomicFileWriter(std::string path, StaleTemporaries stale) : path_(std::move(path)) {
+  if (stale == StaleTemporaries::Remove) remove_stale_temporaries(path_);
+  tmp_ = temporary_path(path_).string();
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw std::runtime_error(path_ + ": cannot write (temporary file " + tmp_ + "): " + error_text(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_) ::unlink(tmp_.c_str());
+}
+
+void AtomicFileWriter::fail(const std::string& what, int code) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  committed_ = true;  // nothing left to remove
+  throw std::runtime_error(path_ + ": " + what + ": " + error_text(code));
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::write after commit or failure: " + path_);
+  const char* p = bytes.data();
+  size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t put = ::write(fd_, p, left);
+    if (put < 0 && errno == EINTR) continue;
+    if (put <= 0) fail("write failed", put < 0 ? errno : ENOSPC);
+    p += put;
+    left -= static_cast<size_t>(put);
+  }
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) throw std::logic_error("AtomicFileWriter::commit twice or after failure: " + path_);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) fail("write failed", errno);
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("cannot rename the temporary file into place", errno);
+  committed_ = true;
+}
+
 void write_file_atomically(const std::string& path, std::string_view bytes, StaleTemporaries stale) {
-  if (stale == StaleTemporaries::Remove) remove_stale_temporaries(path);
-  const fs::path tmp = temporary_path(path);
-  {
-    Descriptor d;
-    d.fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (d.fd < 0) throw std::runtime_error(path + ": cannot write (temporary file " + tmp.string() + "): " + error_text(errno));
-    const char* p = bytes.data();
-    size_t left = bytes.size();
-    while (left > 0) {
-      const ssize_t put = ::write(d.fd, p, left);
-      if (put < 0 && errno == EINTR) continue;
-      if (put <= 0) {
-        const int code = put < 0 ? errno : ENOSPC;
-        ::unlink(tmp.c_str());
-        throw std::runtime_error(path + ": write failed: " + error_text(code));
-      }
-      p += put;
-      left -= static_cast<size_t>(put);
-    }
-    const int fd = d.fd;
-    d.fd = -1;
-    if (::close(fd) != 0) {
-      const int code = errno;
-      ::unlink(tmp.c_str());
-      throw std::runtime_error(path + ": write failed: " + error_text(code));
-    }
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int code = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place: " + error_text(code));
-  }
+  AtomicFileWriter out(path, stale);
+  out.write(bytes);
+  out.commit();
 }
 
 StagedFolder::StagedFolder(std::string final_path) : final_(std::move(final_path)) {

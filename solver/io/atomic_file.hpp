@@ -31,6 +31,27 @@ enum class StaleTemporaries { Remove, Keep };
 void write_file_atomically(const std::string& path, std::string_view bytes,
                            StaleTemporaries stale = StaleTemporaries::Remove);
 
+// The same for a file written in pieces (e.g. a long history, without
+// holding it whole in memory): write() appends to the temporary file,
+// commit() renames it to `path`; destroyed uncommitted (an exception on the
+// way), it removes the temporary. Errors throw std::runtime_error naming
+// the path.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path, StaleTemporaries stale = StaleTemporaries::Remove);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void write(std::string_view bytes);
+  void commit();
+
+ private:
+  [[noreturn]] void fail(const std::string& what, int code);
+  std::string path_, tmp_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
 // A folder of outputs built under a temporary name. The constructor removes
 // stale temporaries and creates the empty staging folder (and the parents of
 // the final path); it refuses (std::invalid_argument) a final path that exists

@@ -215,9 +215,21 @@ void write_simulation(const std::string& dir, const SimulationResult& result, co
   fs::create_directories(d, ec);
   if (ec || !fs::is_directory(d)) throw std::runtime_error(dir + ": cannot create output directory");
 
+  // A result.json always describes the history.csv beside it: the old
+  // result.json goes first, the new one last; killed in between, the folder
+  // has no result.json (and one complete history.csv, old or new).
+  const std::string json = to_json(result).dump(2) + "\n";
+  const fs::path res = d / "result.json";
+  fs::remove(res, ec);
+  if (ec) throw std::runtime_error(res.string() + ": cannot replace: " + ec.message());
+
+  // history.csv streamed in blocks of rows: a long run's text (tens of MB)
+  // is never held whole.
   const std::vector<std::string> columns = history_columns(h);
+  AtomicFileWriter out((d / result.history).string());
+  constexpr size_t kBlockBytes = size_t{1} << 20;
   std::string csv;
-  csv.reserve(static_cast<size_t>(rows) * columns.size() * 20 + 64);
+  csv.reserve(kBlockBytes + columns.size() * 26 + 64);
   for (size_t c = 0; c < columns.size(); ++c) {
     if (c) csv += ',';
     csv += columns[c];
@@ -240,16 +252,13 @@ void write_simulation(const std::string& dir, const SimulationResult& result, co
       append_number(csv, h.element_forces(k, c));
     }
     csv += '\n';
+    if (csv.size() >= kBlockBytes) {
+      out.write(csv);
+      csv.clear();
+    }
   }
-  const std::string json = to_json(result).dump(2) + "\n";
-
-  // A result.json always describes the history.csv beside it: the old
-  // result.json goes first, the new one last; killed in between, the folder
-  // has no result.json (and one complete history.csv, old or new).
-  const fs::path res = d / "result.json";
-  fs::remove(res, ec);
-  if (ec) throw std::runtime_error(res.string() + ": cannot replace: " + ec.message());
-  write_file_atomically((d / result.history).string(), csv);
+  out.write(csv);
+  out.commit();
   write_file_atomically(res.string(), json);
 }
 

@@ -47,6 +47,35 @@ TEST(AtomicFile, WritesTheExactBytesAndLeavesNoTemporary) {
   EXPECT_EQ(entries(dir.path), (std::vector<std::string>{"result.json", "taken"}));
 }
 
+TEST(AtomicFile, AWriterInPiecesShowsNothingUntilCommittedAndCleansUpWhenAbandoned) {
+  TempDir dir("pieces");
+  const std::string path = (dir / "history.csv").string();
+  write_file_atomically(path, "earlier");
+  std::string whole;
+  {
+    AtomicFileWriter out(path);
+    for (int k = 0; k < 1000; ++k) {
+      const std::string piece = std::to_string(k) + ",0.5\n";
+      out.write(piece);
+      whole += piece;
+      if (k == 500) {
+        EXPECT_EQ(slurp(path), "earlier");  // the final name keeps the earlier file meanwhile
+        EXPECT_EQ(entries(dir.path).size(), 2u);  // + the temporary
+      }
+    }
+    out.commit();
+    EXPECT_THROW(out.write("late"), std::logic_error);
+  }
+  EXPECT_EQ(slurp(path), whole);
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"history.csv"});
+  {
+    AtomicFileWriter abandoned(path);
+    abandoned.write("half a history");
+  }  // e.g. an exception between pieces
+  EXPECT_EQ(slurp(path), whole);
+  EXPECT_EQ(entries(dir.path), std::vector<std::string>{"history.csv"});
+}
+
 TEST(AtomicFile, StaleTemporariesOfDeadProcessesAreRemovedOthersKept) {
   TempDir dir("stale");
   const std::string dead = std::to_string(dead_pid());
