@@ -238,9 +238,12 @@ TEST(KillNine, PaperKilledEarlyOrMidwayKeepsTheEarlierStudyAndTheRerunCompletes)
   TempDir dir("kill_paper");
   const fs::path out = dir / "paper";
   // An earlier study folder stands for the previous complete output.
-  fs::create_directories(out / "tower");
-  spit(out / "study.json", R"({"format": "tensegrity-study", "version": 1, "structures": []})");
-  spit(out / "tower" / "marker", "earlier study");
+  const auto earlier_study = [&out] {
+    fs::remove_all(out);
+    fs::create_directories(out / "tower");
+    spit(out / "study.json", R"({"format": "tensegrity-study", "version": 1, "structures": []})");
+    spit(out / "tower" / "marker", "earlier study");
+  };
   const std::string models = source_path("models");
   // Without frames: the render's own kill test covers them; the study's
   // staging folder and its replacement of the earlier study are the same.
@@ -251,8 +254,16 @@ TEST(KillNine, PaperKilledEarlyOrMidwayKeepsTheEarlierStudyAndTheRerunCompletes)
                                     (dir / "measured").string()},
                                    dir);
   for (const double fraction : {0.1, 0.3, 0.55}) {
-    const auto delay = std::chrono::milliseconds(static_cast<long>(1000 * fraction * seconds));
-    ASSERT_TRUE(run_and_kill(args, delay)) << "the quick study ended before " << delay.count() << " ms";
+    // A shared machine may run the study faster than it was measured: when it
+    // ends before the kill, the earlier study is put back and the kill comes
+    // sooner (a run that ends by itself is no failure of the product).
+    auto delay = std::chrono::milliseconds(static_cast<long>(1000 * fraction * seconds));
+    bool killed = false;
+    for (int attempt = 0; attempt < 5 && !killed; ++attempt, delay /= 2) {
+      earlier_study();
+      killed = run_and_kill(args, delay);
+    }
+    ASSERT_TRUE(killed) << "the quick study ended before every kill, the last at " << (2 * delay).count() << " ms";
     EXPECT_EQ(slurp(out / "tower" / "marker"), "earlier study");
     EXPECT_FALSE(fs::exists(out / "report.html"));
     EXPECT_GT(temporaries_under(out), 0) << "the killed run's staging folder should still be there";
