@@ -79,7 +79,8 @@ NonlinearPlant::NonlinearPlant(const Model& model, const ActuatorSet& actuators,
   C_ = damping_matrix(model, mass_, K0_);  // Rayleigh on the reference tangent, constant
   level(0);
   jacobian_.resize(n_, n_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
+  // llt_ allocates on its first compute(): assigning Eigen's LLT(size) here
+  // would copy its uninitialised info field (UBSan: invalid enum load).
   for (Eigen::VectorXd* v : {&q1_, &q2_, &a1_, &dq_, &step_, &f_ext_, &history_, &qs_, &vs_, &as_}) v->resize(n_);
   for (Trial* t : {&now_, &next_}) t->residual.resize(n_), t->dynamic_force.resize(n_);
   reset(Eigen::VectorXd::Zero(inputs()));
