@@ -368,6 +368,14 @@ SubspaceCounts counts_from(const Model& model, const DofMap& dofs, const Eigen::
 
 double rank_threshold(const Eigen::MatrixXd& A, double relative) { return relative * largest_singular_value(A); }
 
+// How far the closest prestress r.prestress_N lies from the given t0.
+void set_change(ClosestSelfStress& r, const Eigen::VectorXd& t0) {
+  r.change_N = r.prestress_N - t0;
+  r.max_abs_change_N = r.change_N.size() ? r.change_N.lpNorm<Eigen::Infinity>() : 0.0;
+  r.change_norm_N = r.change_N.norm();
+  r.relative_change = t0.norm() > 0 ? r.change_norm_N / t0.norm() : 0.0;
+}
+
 ClosestSelfStress closest_from(const Model& model, const DofMap& dofs, const Eigen::MatrixXd& A, int self_stress_count,
                                const Eigen::VectorXd& t0, const CheckOptions& options) {
   ClosestSelfStress r;
@@ -376,10 +384,7 @@ ClosestSelfStress closest_from(const Model& model, const DofMap& dofs, const Eig
   auto finish = [&](SelfStressStatus status, std::string message) {
     r.status = status;
     r.message = std::move(message);
-    r.change_N = r.prestress_N - t0;
-    r.max_abs_change_N = ne ? r.change_N.lpNorm<Eigen::Infinity>() : 0.0;
-    r.change_norm_N = r.change_N.norm();
-    r.relative_change = t0.norm() > 0 ? r.change_norm_N / t0.norm() : 0.0;
+    set_change(r, t0);
     r.equilibrium = equilibrium_from(model, dofs, A, r.prestress_N);
     return r;
   };
@@ -451,10 +456,7 @@ ClosestSelfStress sparse_closest_from(const Model& model, const DofMap& dofs, co
   auto finish = [&](SelfStressStatus status, std::string message) {
     r.status = status;
     r.message = std::move(message);
-    r.change_N = r.prestress_N - t0;
-    r.max_abs_change_N = ne ? r.change_N.lpNorm<Eigen::Infinity>() : 0.0;
-    r.change_norm_N = r.change_N.norm();
-    r.relative_change = t0.norm() > 0 ? r.change_norm_N / t0.norm() : 0.0;
+    set_change(r, t0);
     r.equilibrium = equilibrium_from_residual(model, dofs, A * r.prestress_N, r.prestress_N);
     return r;
   };
