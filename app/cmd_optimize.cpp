@@ -36,7 +36,8 @@ struct OptimizeOptions {
       verify;
   int verify_count = 5;
   ControlFlags flags;
-  CLI::Option *o_timing = nullptr, *o_prestress = nullptr;
+  CLI::Option *o_timing = nullptr, *o_prestress = nullptr, *o_visual = nullptr, *o_step = nullptr;
+  std::string move_units = "slots";
   int count = 4;
   AfsaOptions afsa;
   std::string stall = std::to_string(kDefaultStallGenerations);
@@ -63,6 +64,7 @@ nlohmann::json settings_json(const std::string& method, const OptimizeOptions& o
     s["delta"] = o.afsa.delta;
     s["visual"] = o.afsa.visual;
     s["congestion"] = o.congestion;
+    s["move_units"] = to_string(o.afsa.move_units);
     s["stall_generations"] = o.afsa.stall_generations;  // 0: off
     s["seed"] = o.afsa.seed;
   } else if (method == "random") {
@@ -72,6 +74,12 @@ nlohmann::json settings_json(const std::string& method, const OptimizeOptions& o
     s["max_evaluations"] = o.max_evaluations;
   }
   return s;
+}
+
+std::string fraction_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 // --stall-generations: "off" or a count of generations, 0 meaning off.
@@ -117,6 +125,11 @@ int run_optimize(OptimizeOptions o) {
   // Options first: nothing is built for a run that cannot start.
   o.afsa.stall_generations = parse_stall_flag(o.stall);
   o.afsa.congestion = o.congestion == "as-printed" ? Congestion::AsPrinted : Congestion::FoodShare;
+  if (o.move_units == "range") {
+    o.afsa.move_units = MoveUnits::Range;
+    if (!o.o_visual->count()) o.afsa.visual = kRangeVisual;
+    if (!o.o_step->count()) o.afsa.step = kRangeStep;
+  }
   if (o.method == "afsa" || o.compare) {
     try {
       validate(o.afsa);
@@ -292,9 +305,16 @@ RegisterCommand reg(
                      "run all MaxGen, the paper's budget; docs/afsa.md)")
           ->capture_default_str();
       sub.add_option("--try-number", o->afsa.try_number, "AFSA: Try_number")->capture_default_str();
-      sub.add_option("--step", o->afsa.step, "AFSA: Step (candidate-slot units)")->capture_default_str();
+      o->o_step = sub.add_option("--step", o->afsa.step, "AFSA: Step, in --move-units (range: default " + fraction_text(kRangeStep) + ")")
+                      ->capture_default_str();
       sub.add_option("--delta", o->afsa.delta, "AFSA: congestion factor")->capture_default_str();
-      sub.add_option("--visual", o->afsa.visual, "AFSA: Visual (candidate-slot units)")
+      o->o_visual = sub.add_option("--visual", o->afsa.visual,
+                                   "AFSA: Visual, in --move-units (range: default " + fraction_text(kRangeVisual) + ")")
+                        ->capture_default_str();
+      sub.add_option("--move-units", o->move_units,
+                     "AFSA: units of Visual and Step: slots (the paper's) or range (fractions of the candidate "
+                     "range, for large candidate counts; docs/afsa.md)")
+          ->check(CLI::IsMember({"slots", "range"}))
           ->capture_default_str();
       sub.add_option("--congestion", o->congestion,
                      "AFSA congestion test: food-share (delta n_f O_c < O_i) or as-printed "

@@ -244,7 +244,8 @@ nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s) {
   return {{"threads", a.threads},       {"fish", a.fish},   {"generations", a.generations},
           {"try_number", a.try_number}, {"step", a.step},   {"delta", a.delta},
           {"visual", a.visual},         {"congestion", a.congestion == Congestion::AsPrinted ? "as-printed" : "food-share"},
-          {"stall_generations", a.stall_generations},       {"seed", a.seed},
+          {"move_units", to_string(a.move_units)},          {"stall_generations", a.stall_generations},
+          {"seed", a.seed},
           {"plant_setup_s", setup_s}};
 }
 

@@ -11,13 +11,17 @@
 //   of the fixed-budget one (afsa.hpp), so one run per seed answers every N.
 //   The seeds share one store of computed objectives (the objective is pure),
 //   so the 20 runs cost little more than the C(24, 4) placements once.
-// BM_ScaleTower/LAYERS/SEEDS/FISH/MAXGEN: 8 actuators among the free nodes
-//   of a generated tower (`generate tower --layers LAYERS`), eq. 40 on the
-//   FMPC loop. Per seed: AFSA (FISH fish, MAXGEN generations, the optimize
-//   defaults otherwise, stop rule on) sets the budget, its
-//   distinct evaluations; random search and greedy-then-swap-descent spend the
-//   same budget; plain greedy its own (smaller) one. Median, min and max of
-//   the objective over the seeds, and in how many seeds AFSA won.
+// BM_ScaleTower/LAYERS/SEEDS/FISH/MAXGEN/UNITS/CONTRAST: 8 actuators among
+//   the free nodes of a generated tower (`generate tower --layers LAYERS`;
+//   above 600 free DOFs on the truncated modal path), eq. 40 on the FMPC
+//   loop. Per seed: AFSA (FISH fish, MAXGEN generations, stop rule on, moves
+//   in UNITS: 0 the paper's slots, Visual 1 and Step 2; 1 range units,
+//   kRangeVisual and kRangeStep) sets the budget, its distinct evaluations;
+//   random search spends the same budget and greedy-then-swap-descent the
+//   larger of it and greedy's own cost; plain greedy its own. With CONTRAST =
+//   1 the same seed also runs AFSA in the other units (its objective and
+//   evaluations only). Median, min and max of the objective over the seeds,
+//   and in how many seeds AFSA won.
 #include "solver/generate/families.hpp"
 #include "solver/placement/afsa.hpp"
 #include "solver/placement/placement_problem.hpp"
@@ -173,31 +177,42 @@ struct Spread {
   }
 };
 
-// Args: layers, seeds, fish, generations.
+AfsaOptions scale_afsa(int fish, int max_gen, bool range_units, int seed) {
+  AfsaOptions o;
+  o.fish = fish;
+  o.generations = max_gen;
+  o.stall_generations = kDefaultStallGenerations;
+  o.seed = static_cast<std::uint64_t>(seed);
+  if (range_units) {
+    o.move_units = MoveUnits::Range;
+    o.visual = kRangeVisual;
+    o.step = kRangeStep;
+  }
+  return o;
+}
+
+// Args: layers, seeds, fish, generations, units (0 slots, 1 range), contrast.
 void BM_ScaleTower(benchmark::State& state) {
   const int layers = static_cast<int>(state.range(0)), seeds = static_cast<int>(state.range(1));
   const int fish = static_cast<int>(state.range(2)), max_gen = static_cast<int>(state.range(3));
+  const bool range_units = state.range(4) != 0, contrast = state.range(5) != 0;
   constexpr int m = 8;
   Scale& t = tower(layers);
   const int n = t.problem->candidate_count();
-  Spread afsa, random, swap, budget, generations;
+  Spread afsa, random, swap, budget, generations, other;
   double greedy = 0.0;
   int beats_random = 0, beats_swap = 0;
   for (auto _ : state) {
     EvaluationCache store([&](const Placement& p) { return (*t.problem)(p); });
     auto counted = [&] { return EvaluationCache([&](const Placement& p) { return store(p); }); };
-    afsa = random = swap = budget = generations = {};
+    afsa = random = swap = budget = generations = other = {};
     beats_random = beats_swap = 0;
     {
       EvaluationCache c = counted();
       greedy = greedy_search(n, m, c, {}).best_objective;
     }
     for (int seed = 1; seed <= seeds; ++seed) {
-      AfsaOptions o;
-      o.fish = fish;
-      o.generations = max_gen;
-      o.stall_generations = kDefaultStallGenerations;
-      o.seed = static_cast<std::uint64_t>(seed);
+      const AfsaOptions o = scale_afsa(fish, max_gen, range_units, seed);
       EvaluationCache ca = counted(), cr = counted(), cs = counted();
       const SearchResult a = afsa_search(n, m, ca, o);
       RandomOptions ro;
@@ -215,11 +230,19 @@ void BM_ScaleTower(benchmark::State& state) {
       generations.v.push_back(static_cast<double>(a.history.back().step));
       beats_random += a.best_objective < r.best_objective;
       beats_swap += a.best_objective < s.best_objective;
-      std::printf("tower %d layers, seed %d: afsa %.6g (%ld evaluations, %ld generations, %s), "
-                  "random %.6g (%ld), greedy-swap %.6g (%ld, %s)\n",
-                  layers, seed, a.best_objective, a.evaluations, a.history.back().step,
-                  a.stop_reason.c_str(), r.best_objective, r.evaluations, s.best_objective,
-                  s.evaluations, s.stop_reason.c_str());
+      std::printf("tower %d layers, %d candidates, seed %d: afsa (%s units) %.6g (%ld evaluations, %ld "
+                  "generations, %s), random %.6g (%ld), greedy-swap %.6g (%ld, %s)",
+                  layers, n, seed, to_string(o.move_units), a.best_objective, a.evaluations,
+                  a.history.back().step, a.stop_reason.c_str(), r.best_objective, r.evaluations,
+                  s.best_objective, s.evaluations, s.stop_reason.c_str());
+      if (contrast) {
+        EvaluationCache cc = counted();
+        const SearchResult c = afsa_search(n, m, cc, scale_afsa(fish, max_gen, !range_units, seed));
+        other.v.push_back(c.best_objective);
+        std::printf(", afsa in %s units %.6g (%ld)", range_units ? "slot" : "range", c.best_objective,
+                    c.evaluations);
+      }
+      std::printf("\n");
       std::fflush(stdout);
     }
   }
@@ -231,6 +254,7 @@ void BM_ScaleTower(benchmark::State& state) {
   swap.report(state, "greedy_swap");
   budget.report(state, "budget");
   generations.report(state, "afsa_generations");
+  if (contrast) other.report(state, range_units ? "afsa_slots" : "afsa_range");
   state.counters["afsa_beats_random"] = beats_random;
   state.counters["afsa_beats_greedy_swap"] = beats_swap;
 }
@@ -239,7 +263,11 @@ void BM_ScaleTower(benchmark::State& state) {
 
 BENCHMARK(BM_StallEvidence)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)
     ->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_ScaleTower)->Args({10, 3, 8, 30})->Args({10, 3, 30, 60})->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_ScaleTower)
+    ->Args({10, 5, 8, 30, 1, 1})
+    ->Args({24, 5, 8, 30, 1, 1})
+    ->Args({96, 5, 16, 50, 1, 1})
+    ->Unit(benchmark::kSecond)->Iterations(1)
     ->MeasureProcessCPUTime()->UseRealTime();
 
 BENCHMARK_MAIN();

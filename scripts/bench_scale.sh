@@ -4,8 +4,10 @@
 # structure of about 10,000 free DOFs (a 33 x 34 grid: a tower that tall, 834
 # layers, is so slender that its smallest stiffness eigenvalue is below the
 # round-off of the largest and check calls it singular). Prints a Markdown
-# table (wall time and peak resident memory from GNU time) and the fitted
-# exponents t ~ DOFs^p over the towers of 24 layers and more.
+# table (wall time, CPU time = user + sys, and peak resident memory from GNU
+# time) and the fitted exponents t ~ DOFs^p of the CPU times (which a shared
+# machine's load disturbs far less than wall times) over the towers of 24
+# layers and more, and over those on the sparse path (more than 600 free DOFs).
 #
 #   scripts/bench_scale.sh [BUILD_DIR] [--layers "6 24 48 96"] [--big "grid --rows 33 --cols 34"] [--modes auto]
 set -euo pipefail
@@ -27,13 +29,13 @@ CLI="$BUILD/bin/tensegrity"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 
-# "seconds peak_MiB" of one command (its output discarded).
+# "wall_s cpu_s peak_MiB" of one command (its output discarded).
 measure() {
-  /usr/bin/time -f "%e %M" -o "$WORK/time" "$@" >"$WORK/out" 2>&1 || { echo "FAILED: $*" >&2; cat "$WORK/out" >&2; echo "nan nan"; return; }
-  awk '{printf "%s %.0f\n", $1, $2 / 1024}' "$WORK/time"
+  /usr/bin/time -f "%e %U %S %M" -o "$WORK/time" "$@" >"$WORK/out" 2>&1 || { echo "FAILED: $*" >&2; cat "$WORK/out" >&2; echo "nan nan nan"; return; }
+  awk '{printf "%s %.2f %.0f\n", $1, $2 + $3, $4 / 1024}' "$WORK/time"
 }
 
-echo "| structure | free DOFs | modes kept | check | simulate none | simulate fmpc | peak RSS (fmpc) |"
+echo "| structure | free DOFs | modes kept | check, wall (CPU) | simulate none | simulate fmpc | peak RSS (fmpc) |"
 echo "|---|---|---|---|---|---|---|"
 : >"$WORK/fit"
 CASES=()
@@ -56,25 +58,26 @@ for s in d.get("supports", []):
 print(3 * len(d["nodes"]) - fixed)
 PY
 )
-  read -r tc _ < <(measure "$CLI" check "$M" --json); check="$tc s"
-  [ "$tc" = "nan" ] && check="failed" 
-  read -r tn _ < <(measure "$CLI" simulate "$M" --controller none --modes "$MODES" --out "$WORK/none$L")
-  read -r tf mf < <(measure "$CLI" simulate "$M" --controller fmpc --modes "$MODES" --out "$WORK/fmpc$L")
+  read -r tc cc _ < <(measure "$CLI" check "$M" --json); check="$tc s ($cc s)"
+  [ "$tc" = "nan" ] && check="failed"
+  read -r tn cn _ < <(measure "$CLI" simulate "$M" --controller none --modes "$MODES" --out "$WORK/none$L")
+  read -r tf cf mf < <(measure "$CLI" simulate "$M" --controller fmpc --modes "$MODES" --out "$WORK/fmpc$L")
   cp "$WORK/out" "$WORK/out.fmpc"
   kept=$(sed -n 's/^linear model: \([0-9]*\) of.*/\1/p' "$WORK/out.fmpc" | head -1)
   [ -n "$kept" ] || kept="all"
-  echo "| $C | $dofs | $kept | $check | $tn s | $tf s | $mf MiB |"
-  case "$C" in tower*) [ "$dofs" -ge 288 ] && echo "$dofs $tc $tn $tf" >>"$WORK/fit" || true ;; esac
+  echo "| $C | $dofs | $kept | $check | $tn s ($cn s) | $tf s ($cf s) | $mf MiB |"
+  case "$C" in tower*) [ "$dofs" -ge 288 ] && echo "$dofs $cc $cn $cf" >>"$WORK/fit" || true ;; esac
 done
 python3 - "$WORK/fit" <<'EOF'
 import math, sys
 rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
-def fit(col, name):
+def fit(col, name, least, which):
     pts = [(math.log(float(r[0])), math.log(float(r[col]))) for r in rows
-           if r[col] not in ("nan", "-") and r[0] not in ("?",) and float(r[col]) > 0]
+           if r[col] not in ("nan", "-") and int(r[0]) >= least and float(r[col]) > 0]
     if len(pts) < 2: return
     mx = sum(x for x, _ in pts) / len(pts); my = sum(y for _, y in pts) / len(pts)
     p = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
-    print(f"fitted exponent ({name}, towers of 24 layers and more): t ~ DOFs^{p:.2f}")
-fit(1, "check"); fit(2, "simulate none"); fit(3, "simulate fmpc")
+    print(f"fitted exponent of the CPU time ({name}, {which}, {len(pts)} sizes): t ~ DOFs^{p:.2f}")
+for least, which in ((288, "towers of 24 layers and more"), (601, "towers on the sparse path")):
+    fit(1, "check", least, which); fit(2, "simulate none", least, which); fit(3, "simulate fmpc", least, which)
 EOF

@@ -20,10 +20,26 @@ void validate(const AfsaOptions& o) {
     bad("Visual must be a positive number, got " + std::to_string(o.visual));
   if (!(o.delta > 0.0) || !std::isfinite(o.delta))
     bad("Delta must be a positive number, got " + std::to_string(o.delta));
+  if (o.move_units == MoveUnits::Range && (o.step > 1.0 || o.visual > 1.0))
+    bad("in range units Visual and Step are fractions of the candidate range, at most 1, got Visual " +
+        std::to_string(o.visual) + " and Step " + std::to_string(o.step));
   if (o.stall_generations < 0)
     bad("the stall generations must not be negative (0 is off), got " +
         std::to_string(o.stall_generations));
 }
+
+AfsaOptions in_slot_units(const AfsaOptions& o, int n) {
+  AfsaOptions s = o;
+  if (o.move_units == MoveUnits::Range) {
+    const double range = std::max(n - 1, 1);
+    s.visual = o.visual * range;
+    s.step = o.step * range;
+    s.move_units = MoveUnits::Slots;
+  }
+  return s;
+}
+
+const char* to_string(MoveUnits u) { return u == MoveUnits::Range ? "range" : "slots"; }
 
 const char* to_string(Behaviour b) {
   switch (b) {
@@ -195,10 +211,11 @@ Move fish_step(const Swarm& swarm, int i, int n, const AfsaOptions& o, Evaluatio
   return *best;
 }
 
-SearchResult afsa_search(int n, int m, EvaluationCache& cache, const AfsaOptions& o,
+SearchResult afsa_search(int n, int m, EvaluationCache& cache, const AfsaOptions& options,
                          const Progress& progress) {
   validate_problem(n, m);
-  validate(o);
+  validate(options);
+  const AfsaOptions o = in_slot_units(options, n);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };

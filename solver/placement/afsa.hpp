@@ -27,6 +27,12 @@
 //   the bulletin last changed. Generations are independent random streams, so
 //   a stopped run is the first g generations of the fixed-budget run, bit for
 //   bit. docs/afsa.md gives the evidence behind kDefaultStallGenerations.
+// - Move units (not in the paper, whose Visual = 1 and Step = 2 slots were
+//   set on 24 candidates): with MoveUnits::Range, Visual and Step are
+//   fractions of the candidate range n - 1, so the moves keep their reach on
+//   a space of hundreds of candidates where one slot is a tiny step. The
+//   search itself always works in slots (in_slot_units); docs/afsa.md "Move
+//   units" gives the evidence behind kRangeVisual and kRangeStep.
 #pragma once
 
 #include "solver/placement/placement_search.hpp"
@@ -41,6 +47,11 @@ enum class Congestion {
   AsPrinted,  // O_c / n_f < delta * O_i  (the paper's text, literally)
 };
 
+enum class MoveUnits {
+  Slots,  // Visual and Step in candidate slots (the paper)
+  Range,  // Visual and Step as fractions of the candidate range n - 1
+};
+
 struct AfsaOptions {
   int fish = 180;          // N
   int generations = 150;   // MaxGen
@@ -52,7 +63,18 @@ struct AfsaOptions {
   int threads = 0;         // 0: hardware concurrency
   Congestion congestion = Congestion::FoodShare;
   int stall_generations = 0;  // 0: off, all MaxGen generations (the paper's budget)
+  MoveUnits move_units = MoveUnits::Slots;
 };
+
+// Visual and Step with MoveUnits::Range unless given (docs/afsa.md, "Move units").
+inline constexpr double kRangeVisual = 0.05;
+inline constexpr double kRangeStep = 0.1;
+
+// `options` with Visual and Step in slots for n candidates: unchanged in
+// MoveUnits::Slots, times max(n - 1, 1) in MoveUnits::Range.
+AfsaOptions in_slot_units(const AfsaOptions& options, int n);
+const char* to_string(MoveUnits u);  // "slots", "range"
+
 
 // What `optimize` uses unless told otherwise (docs/afsa.md, "Stop rule").
 inline constexpr int kDefaultStallGenerations = 30;

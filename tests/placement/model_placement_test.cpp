@@ -363,6 +363,38 @@ TEST(OptimizeCommand, StallGenerationsStopsTheSwarmAndSaysWhy) {
   EXPECT_FALSE(fs::exists(d / "bad" / "optimize.json"));
 }
 
+// --move-units range: Visual and Step default to the range fractions and are
+// written as given with their units; the same run in slots (the fractions
+// times the range of 12 candidates, 11) finds the same bulletin.
+TEST(OptimizeCommand, MoveUnitsRangeScalesVisualAndStepByTheCandidateRange) {
+  const fs::path d = temp_dir("cmd_units");
+  const std::string base = "optimize " + box_truss_file().string() +
+                           " --count 3 --fish 10 --generations 20 --seed 3 --quiet --threads 2";
+  Cli c = cli(base + " --move-units range --out " + (d / "range").string());
+  ASSERT_EQ(c.status, 0) << c.err;
+  const nlohmann::json range = read_json(d / "range" / "optimize.json");
+  EXPECT_EQ(range["settings"]["move_units"], "range");
+  EXPECT_EQ(range["settings"]["visual"], kRangeVisual);
+  EXPECT_EQ(range["settings"]["step"], kRangeStep);
+  char slot_flags[96];
+  std::snprintf(slot_flags, sizeof slot_flags, " --visual %.17g --step %.17g", kRangeVisual * 11, kRangeStep * 11);
+  c = cli(base + slot_flags + " --out " + (d / "slots").string());
+  ASSERT_EQ(c.status, 0) << c.err;
+  const nlohmann::json slots = read_json(d / "slots" / "optimize.json");
+  EXPECT_EQ(slots["settings"]["move_units"], "slots");
+  ASSERT_EQ(slots["history"].size(), range["history"].size());
+  for (size_t g = 0; g < slots["history"].size(); ++g) {
+    EXPECT_EQ(slots["history"][g]["best_actuators"], range["history"][g]["best_actuators"]) << g;
+    EXPECT_EQ(slots["history"][g]["evaluations"], range["history"][g]["evaluations"]) << g;
+  }
+  c = cli(base + " --move-units range --visual 1.5 --out " + (d / "bad").string());
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("fractions of the candidate range, at most 1"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(d / "bad" / "optimize.json"));
+  c = cli(base + " --move-units metres --out " + (d / "bad").string());
+  EXPECT_EQ(c.status, 2);
+}
+
 TEST(OptimizeCommand, BadOptionsExitWithStatusTwoAndAClearMessage) {
   const fs::path d = temp_dir("cmd_bad");
   const std::string model = box_truss_file().string(), out = " --out " + (d / "x").string();
