@@ -266,7 +266,7 @@ BENCHMARK(BM_StallEvidence)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iteration
 BENCHMARK(BM_ScaleTower)
     ->Args({10, 5, 8, 30, 1, 1})
     ->Args({24, 5, 8, 30, 1, 1})
-    ->Args({96, 5, 16, 50, 1, 1})
+    ->Args({96, 3, 16, 50, 1, 0})
     ->Unit(benchmark::kSecond)->Iterations(1)
     ->MeasureProcessCPUTime()->UseRealTime();
 

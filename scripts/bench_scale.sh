@@ -31,7 +31,7 @@ trap 'rm -rf "$WORK"' EXIT
 
 # "wall_s cpu_s peak_MiB" of one command (its output discarded).
 measure() {
-  /usr/bin/time -f "%e %U %S %M" -o "$WORK/time" "$@" >"$WORK/out" 2>&1 || { echo "FAILED: $*" >&2; cat "$WORK/out" >&2; echo "nan nan nan"; return; }
+  /usr/bin/time -f "%e %U %S %M" -o "$WORK/time" "$@" >"$WORK/out" 2>&1 || { echo "FAILED: $*" >&2; tail -n 3 "$WORK/out" >&2; echo "nan nan nan"; return; }
   awk '{printf "%s %.2f %.0f\n", $1, $2 + $3, $4 / 1024}' "$WORK/time"
 }
 

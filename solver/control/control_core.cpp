@@ -17,7 +17,7 @@ ControlCore::ControlCore(ControlData data, const FmpcOptions& fmpc) : data_(std:
   if (data_.observation.static_q.size() && data_.observation.static_q.size() != n)
     throw std::invalid_argument("static displacement must have n entries");
   design_ = std::make_unique<FmpcDesign>(*dynamics_, data_.Sbar, fmpc);
-  if (!data_.truncated) responses_ = design_->responses(data_.candidate_patterns);
+  if (!data_.truncated) responses_ = design_->responses(Eigen::MatrixXd(data_.candidate_patterns));
   observation_ = bind_observation(data_.observation, dynamics_->basis());
   if (dynamics_->residual()) observation_.load_residual = dynamics_->project_residual_load(data_.observation.report);
   uncontrolled_ = run_uncontrolled(RunOptions{});

@@ -23,6 +23,7 @@
 #include "solver/dynamics/linear_plant.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <memory>
 #include <optional>
@@ -32,8 +33,9 @@ namespace tensegrity {
 
 struct ControlData {
   LinearSystem system;
-  Eigen::MatrixXd candidate_patterns;  // n x nc: force per unit input of each candidate actuator
-  Eigen::MatrixXd candidate_force_change;  // elements x nc (optional): direct element force change per unit input
+  // Sparse: a candidate acts on a few DOFs (one node, or one element's nodes).
+  Eigen::SparseMatrix<double> candidate_patterns;  // n x nc: force per unit input of each candidate actuator
+  Eigen::SparseMatrix<double> candidate_force_change;  // elements x nc (optional): direct element force change per unit input
   Eigen::MatrixXd Sbar;                // xi x 2n: controller outputs y = Sbar x (eq. 7)
   Observation observation;             // reported rows, static offset, eq. 40 rows
   LinearElementForces forces;          // prestress and S (optional: empty prestress = no element forces)

@@ -75,9 +75,9 @@ ControlData ControlProblem::build() {
   d.system.newmark = options_.newmark;
   d.system.load = load_history(model, dofs, options_.newmark.dt, steps);
 
-  const Actuation cand = linear_actuation(model, dofs, mechanics_.prestress, model.control.candidates);
-  d.candidate_patterns = cand.patterns;
-  d.candidate_force_change = cand.force_change;
+  SparseActuation cand = sparse_linear_actuation(model, dofs, mechanics_.prestress, model.control.candidates);
+  d.candidate_patterns = std::move(cand.patterns);
+  d.candidate_force_change = std::move(cand.force_change);
 
   const std::vector<int> free = model.free_nodes();
   observed_nodes_ = model.control.observed_nodes.empty() ? free : model.control.observed_nodes;

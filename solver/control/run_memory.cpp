@@ -22,13 +22,15 @@ double closed_loop_plant_bytes(const ClosedLoopSize& s) {
                    + 2 * r * s.steps          // modal load forcing D
                    + (r + s.report_rows) * N1  // the stored uncontrolled run and its outputs
                    + NpXi * 2 * r             // F over the horizon (eq. 34)
-                   + 6 * n * s.candidates + 2 * n * s.outputs + 2 * s.report_rows * n;
+                   + 24 * s.candidates           // their patterns and force changes, sparse (3 or 6 entries a column)
+                   + 2 * n * s.outputs + 2 * s.report_rows * n;
   if (s.modes > 0)
     doubles += 6 * n * r                  // shapes, their inverse, the static residual's
                + (n + s.report_rows) * N1  // the load's static residual and its outputs
                + 60 * n;                  // sparse K, its factors, the element-force sensitivity (banded)
   else
     doubles += 2 * NpXi * s.candidates  // unit responses at t0 and t1 (eqs. 32-33)
+               + 4 * n * s.candidates   // the dense patterns they come from and their maps to the basis
                + 24 * n * n;            // M, C, K, modes, transitions (2n x 2n)
   return kDouble * doubles;
 }

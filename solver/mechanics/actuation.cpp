@@ -1,6 +1,7 @@
 #include "solver/mechanics/actuation.hpp"
 
 #include <stdexcept>
+#include <vector>
 
 namespace tensegrity {
 
@@ -11,26 +12,39 @@ double rest_length_force_rate(const Model& model, int e, double t) {
   return -EA * element_length(model, e) / (l0 * l0);
 }
 
-Actuation linear_actuation(const Model& model, const DofMap& dofs, const Eigen::VectorXd& prestress,
-                           const ActuatorSet& actuators) {
+SparseActuation sparse_linear_actuation(const Model& model, const DofMap& dofs, const Eigen::VectorXd& prestress,
+                                        const ActuatorSet& actuators) {
   const auto m = static_cast<Eigen::Index>(actuators.size());
-  Actuation a;
-  a.patterns = Eigen::MatrixXd::Zero(dofs.count, m);
-  a.force_change = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model.elements.size()), m);
+  std::vector<Eigen::Triplet<double>> pattern, change;
+  auto add_column = [&pattern](Eigen::Index j, const Eigen::VectorXd& column) {
+    for (Eigen::Index i = 0; i < column.size(); ++i)
+      if (column[i] != 0.0) pattern.emplace_back(static_cast<int>(i), static_cast<int>(j), column[i]);
+  };
   for (Eigen::Index j = 0; j < m; ++j) {
     const Actuator& act = actuators[static_cast<size_t>(j)];
     if (act.kind == ActuatorKind::NodalForce) {
-      a.patterns.col(j) = dofs.nodal_directions({act.target}, act.direction);
+      add_column(j, dofs.nodal_directions({act.target}, act.direction).col(0));
       continue;
     }
     const int e = act.target;
     if (e < 0 || e >= static_cast<int>(model.elements.size()))
       throw std::logic_error("linear_actuation: element index out of range");
     const double rate = rest_length_force_rate(model, e, prestress[e]);
-    a.force_change(e, j) = rate;
-    a.patterns.col(j) = -rate * element_length_gradient(model, dofs, e);
+    change.emplace_back(e, static_cast<int>(j), rate);
+    add_column(j, -rate * element_length_gradient(model, dofs, e));
   }
+  SparseActuation a;
+  a.patterns.resize(dofs.count, m);
+  a.patterns.setFromTriplets(pattern.begin(), pattern.end());
+  a.force_change.resize(static_cast<Eigen::Index>(model.elements.size()), m);
+  a.force_change.setFromTriplets(change.begin(), change.end());
   return a;
+}
+
+Actuation linear_actuation(const Model& model, const DofMap& dofs, const Eigen::VectorXd& prestress,
+                           const ActuatorSet& actuators) {
+  const SparseActuation s = sparse_linear_actuation(model, dofs, prestress, actuators);
+  return {Eigen::MatrixXd(s.patterns), Eigen::MatrixXd(s.force_change)};
 }
 
 }  // namespace tensegrity

@@ -14,6 +14,7 @@
 #include "solver/model/actuator.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace tensegrity {
 
@@ -22,7 +23,17 @@ struct Actuation {
   Eigen::MatrixXd force_change; // elements x m: element force change per unit input at fixed geometry
 };
 
+// The same for many actuators (a model's candidates): a column has the few
+// entries of one node's or one element's DOFs, so a structure of 10,000 DOFs
+// and thousands of candidates keeps megabytes, not gigabytes.
+struct SparseActuation {
+  Eigen::SparseMatrix<double> patterns;      // n x m
+  Eigen::SparseMatrix<double> force_change;  // elements x m
+};
+
 // prestress: element forces the linearization is about (Mechanics::prestress).
+SparseActuation sparse_linear_actuation(const Model& model, const DofMap& dofs, const Eigen::VectorXd& prestress,
+                                        const ActuatorSet& actuators);
 Actuation linear_actuation(const Model& model, const DofMap& dofs, const Eigen::VectorXd& prestress,
                            const ActuatorSet& actuators);
 

@@ -85,7 +85,7 @@ inline ControlData small_plant(int n, DampingKind damping, int steps, const Newm
   d.system.newmark = p;
   std::vector<int> all;
   for (int i = 0; i < n; ++i) all.push_back(i);
-  d.candidate_patterns = dof_columns(n, all);
+  d.candidate_patterns = dof_columns(n, all).sparseView();
   d.Sbar = displacement_outputs(n, all);
   d.observation.report = dof_columns(n, all).transpose();
   d.observation.objective_weight = Eigen::VectorXd::Ones(n);

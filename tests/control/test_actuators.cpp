@@ -57,6 +57,35 @@ TEST(Actuators, MemberRestLengthEqualsAPairOfOppositeNodalForces) {
   }
 }
 
+// The candidates' matrices are sparse: a nodal force touches its node's free
+// axes, a rest-length change its member's two nodes (at most 3 and 6 entries,
+// so memory grows with the candidates, not with DOFs x candidates), and each
+// column equals the actuator's own column computed alone.
+TEST(Actuators, CandidateColumnsAreSparseAndEqualEachActuatorAlone) {
+  const Model model = parse_model(loaded_prism().dump(), "prism.json");
+  const Mechanics mech(model);
+  ActuatorSet all;
+  for (int node = 0; node < static_cast<int>(model.nodes.size()); ++node)
+    if (model.is_free_node(node)) all.push_back(Actuator{ActuatorKind::NodalForce, node, Eigen::Vector3d(1, 0, 0.5)});
+  for (int e = 0; e < static_cast<int>(model.elements.size()); ++e)
+    all.push_back(Actuator{ActuatorKind::MemberLength, e, Eigen::Vector3d::Zero()});
+  const SparseActuation sparse = sparse_linear_actuation(model, mech.dofs, mech.prestress, all);
+  ASSERT_EQ(sparse.patterns.rows(), mech.dofs.count);
+  ASSERT_EQ(sparse.patterns.cols(), static_cast<Eigen::Index>(all.size()));
+  for (size_t j = 0; j < all.size(); ++j) {
+    const auto c = static_cast<Eigen::Index>(j);
+    const Actuation alone = linear_actuation(model, mech.dofs, mech.prestress, {all[j]});
+    const bool nodal = all[j].kind == ActuatorKind::NodalForce;
+    EXPECT_LE(sparse.patterns.col(c).nonZeros(), nodal ? 3 : 6) << j;
+    EXPECT_EQ(sparse.force_change.col(c).nonZeros(), nodal ? 0 : 1) << j;
+    EXPECT_EQ(max_diff(Eigen::MatrixXd(sparse.patterns.col(c)), alone.patterns), 0.0) << j;
+    EXPECT_EQ(max_diff(Eigen::MatrixXd(sparse.force_change.col(c)), alone.force_change), 0.0) << j;
+    // The nodal column is the direction on the node's free axes, nothing else.
+    if (nodal)
+      EXPECT_EQ(max_diff(alone.patterns, mech.dofs.nodal_directions({all[j].target}, all[j].direction)), 0.0) << j;
+  }
+}
+
 // The same cable as a one-segment clustered cable: its cluster actuator
 // equals the member actuator, pattern and closed loop.
 TEST(Actuators, OneSegmentClusterEqualsTheMemberActuator) {
