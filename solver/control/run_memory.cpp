@@ -22,7 +22,7 @@ double closed_loop_plant_bytes(const ClosedLoopSize& s) {
                    + 2 * r * s.steps          // modal load forcing D
                    + (r + s.report_rows) * N1  // the stored uncontrolled run and its outputs
                    + NpXi * 2 * r             // F over the horizon (eq. 34)
-                   + 24 * s.candidates           // their patterns and force changes, sparse (3 or 6 entries a column)
+                   + 24 * s.candidates           // their patterns and force changes, sparse (a node's or a member's few entries a column)
                    + 2 * n * s.outputs + 2 * s.report_rows * n;
   if (s.modes > 0)
     doubles += 6 * n * r                  // shapes, their inverse, the static residual's
