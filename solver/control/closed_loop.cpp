@@ -8,7 +8,10 @@ namespace tensegrity {
 Observation bind_observation(const Observation& o, const StateBasis& basis) {
   Observation b = o;
   b.basis = basis;
-  b.report_basis = basis.identity() ? o.report : Eigen::MatrixXd(o.report * *basis.shapes);
+  if (basis.identity())
+    b.report_basis = Eigen::MatrixXd(o.report);
+  else
+    b.report_basis = o.report * *basis.shapes;
   b.offset = o.static_q.size() ? Eigen::VectorXd(o.report * o.static_q) : Eigen::VectorXd();
   return b;
 }

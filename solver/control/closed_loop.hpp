@@ -13,6 +13,7 @@
 #include "solver/dynamics/plant.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <functional>
 
 #include <limits>
@@ -23,7 +24,7 @@ namespace tensegrity {
 // rows eq. 40 sums over. bind_observation() adds report_basis = report P for
 // the plant's basis, so that a run needs one product at the end.
 struct Observation {
-  Eigen::MatrixXd report;            // nr x n, physical
+  Eigen::SparseMatrix<double> report;  // nr x n, physical: a selection of DOFs (sparse)
   Eigen::VectorXd static_q;          // n (optional): static displacement (gravity) the run is about
   Eigen::VectorXd objective_weight;  // nr: 1 for the rows eq. 40 sums over, else 0
   // Set by bind_observation:

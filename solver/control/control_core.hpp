@@ -36,7 +36,7 @@ struct ControlData {
   // Sparse: a candidate acts on a few DOFs (one node, or one element's nodes).
   Eigen::SparseMatrix<double> candidate_patterns;  // n x nc: force per unit input of each candidate actuator
   Eigen::SparseMatrix<double> candidate_force_change;  // elements x nc (optional): direct element force change per unit input
-  Eigen::MatrixXd Sbar;                // xi x 2n: controller outputs y = Sbar x (eq. 7)
+  Eigen::SparseMatrix<double> Sbar;    // xi x 2n: controller outputs y = Sbar x (eq. 7), a selection
   Observation observation;             // reported rows, static offset, eq. 40 rows
   LinearElementForces forces;          // prestress and S (optional: empty prestress = no element forces)
   // The truncated modal path (docs/modal-truncation.md): when set, the

@@ -81,11 +81,12 @@ ControlData ControlProblem::build() {
 
   const std::vector<int> free = model.free_nodes();
   observed_nodes_ = model.control.observed_nodes.empty() ? free : model.control.observed_nodes;
-  const Eigen::MatrixXd S = dofs.nodal_directions(observed_nodes_, model.control.observed_direction);
-  d.Sbar = Eigen::MatrixXd::Zero(S.cols(), 2 * n);  // outputs are displacements (eq. 7)
+  // Outputs are displacements (eq. 7): Sbar = [S^T 0].
+  const Eigen::SparseMatrix<double> S = dofs.sparse_nodal_directions(observed_nodes_, model.control.observed_direction);
+  d.Sbar.resize(S.cols(), 2 * n);
   d.Sbar.leftCols(n) = S.transpose();
   report_nodes_ = free;
-  d.observation.report = dofs.nodal_directions(free, model.control.observed_direction).transpose();
+  d.observation.report = dofs.sparse_nodal_directions(free, model.control.observed_direction).transpose();
   d.observation.objective_weight = Eigen::VectorXd::Zero(static_cast<int>(free.size()));
   for (size_t i = 0; i < free.size(); ++i)
     if (std::find(observed_nodes_.begin(), observed_nodes_.end(), free[i]) != observed_nodes_.end())

@@ -18,7 +18,7 @@ UnitResponses UnitResponses::select(const std::vector<int>& columns) const {
   return r;
 }
 
-FmpcDesign::FmpcDesign(const LinearDynamics& dynamics, const Eigen::MatrixXd& Sbar,
+FmpcDesign::FmpcDesign(const LinearDynamics& dynamics, const Eigen::SparseMatrix<double>& Sbar,
                        const FmpcOptions& options)
     : d_(dynamics), o_(options) {
   o_.validate();
@@ -30,7 +30,7 @@ FmpcDesign::FmpcDesign(const LinearDynamics& dynamics, const Eigen::MatrixXd& Sb
   Sz_.resize(xi_, 2 * r);
   const StateBasis& b = d_.basis();
   if (b.identity()) {
-    Sz_ = Sbar;
+    Sz_ = Eigen::MatrixXd(Sbar);
   } else {
     Sz_.leftCols(r) = Sbar.leftCols(n) * *b.shapes;
     Sz_.rightCols(r) = Sbar.rightCols(n) * *b.shapes;

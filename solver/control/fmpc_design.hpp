@@ -15,6 +15,7 @@
 #include "solver/dynamics/linear_dynamics.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -32,7 +33,7 @@ class FmpcDesign {
  public:
   // Sbar: xi x 2n controller outputs y = Sbar [q; q'] in physical coordinates
   // (eq. 7). `dynamics` must outlive the design.
-  FmpcDesign(const LinearDynamics& dynamics, const Eigen::MatrixXd& Sbar, const FmpcOptions& options);
+  FmpcDesign(const LinearDynamics& dynamics, const Eigen::SparseMatrix<double>& Sbar, const FmpcOptions& options);
 
   const LinearDynamics& dynamics() const { return d_; }
   const FmpcOptions& options() const { return o_; }

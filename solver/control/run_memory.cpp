@@ -23,7 +23,8 @@ double closed_loop_plant_bytes(const ClosedLoopSize& s) {
                    + (r + s.report_rows) * N1  // the stored uncontrolled run and its outputs
                    + NpXi * 2 * r             // F over the horizon (eq. 34)
                    + 24 * s.candidates           // their patterns and force changes, sparse (a node's or a member's few entries a column)
-                   + 2 * n * s.outputs + 2 * s.report_rows * n;
+                   + 6 * (s.outputs + s.report_rows)        // Sbar and the report rows, sparse selections
+                   + 2 * r * s.outputs + s.report_rows * r;  // the same in the basis (Sz, report_basis)
   if (s.modes > 0)
     doubles += 6 * n * r                  // shapes, their inverse, the static residual's
                + (n + s.report_rows) * N1  // the load's static residual and its outputs

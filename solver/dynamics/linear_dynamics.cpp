@@ -123,7 +123,7 @@ LinearDynamics::LinearDynamics(const LinearSystem& system, const TruncatedModes&
   }
 }
 
-Eigen::MatrixXd LinearDynamics::project_residual_load(const Eigen::MatrixXd& rows) const {
+Eigen::MatrixXd LinearDynamics::project_residual_load(const Eigen::SparseMatrix<double>& rows) const {
   if (!residual_) return Eigen::MatrixXd();
   if (load_factored_)
     return (rows * residual_patterns_) * load_weights_;

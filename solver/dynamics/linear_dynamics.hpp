@@ -19,6 +19,7 @@
 #include "solver/dynamics/plant.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 #include <memory>
 
@@ -60,7 +61,7 @@ class LinearDynamics {
   const Eigen::MatrixXd& residual_load() const { return residual_load_; }
   // rows (c x n) times R L1 p(t_k): c x (N + 1), through the load's spatial
   // patterns when it has few (truncated path), without the n x (N + 1) product.
-  Eigen::MatrixXd project_residual_load(const Eigen::MatrixXd& rows) const;
+  Eigen::MatrixXd project_residual_load(const Eigen::SparseMatrix<double>& rows) const;
 
   // Forces (n x c) in basis coordinates: Phi^T f, or f.
   Eigen::MatrixXd to_basis(const Eigen::MatrixXd& f) const;

@@ -1,4 +1,5 @@
 #include "solver/mechanics/mechanics.hpp"
+#include <vector>
 
 #include "solver/mechanics/sparse_mechanics.hpp"
 
@@ -17,15 +18,22 @@ DofMap::DofMap(const Model& model) {
     for (int a = 0; a < 3; ++a) dof[n][a] = model.fixed[n][a] ? -1 : count++;
 }
 
-Eigen::MatrixXd DofMap::nodal_directions(const std::vector<int>& nodes,
-                                         const Eigen::Vector3d& direction) const {
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(count, static_cast<Eigen::Index>(nodes.size()));
+Eigen::SparseMatrix<double> DofMap::sparse_nodal_directions(const std::vector<int>& nodes,
+                                                            const Eigen::Vector3d& direction) const {
+  std::vector<Eigen::Triplet<double>> entries;
   for (size_t j = 0; j < nodes.size(); ++j)
     for (int a = 0; a < 3; ++a) {
       int d = dof.at(nodes[j])[a];
-      if (d >= 0) L(d, static_cast<Eigen::Index>(j)) = direction[a];
+      if (d >= 0 && direction[a] != 0.0) entries.emplace_back(d, static_cast<int>(j), direction[a]);
     }
+  Eigen::SparseMatrix<double> L(count, static_cast<Eigen::Index>(nodes.size()));
+  L.setFromTriplets(entries.begin(), entries.end());
   return L;
+}
+
+Eigen::MatrixXd DofMap::nodal_directions(const std::vector<int>& nodes,
+                                         const Eigen::Vector3d& direction) const {
+  return Eigen::MatrixXd(sparse_nodal_directions(nodes, direction));
 }
 
 Eigen::VectorXd given_prestress(const Model& model) {

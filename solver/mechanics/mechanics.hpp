@@ -25,6 +25,10 @@ struct DofMap {
   // projected on the node's free axes (the L2 / S matrices).
   Eigen::MatrixXd nodal_directions(const std::vector<int>& nodes,
                                    const Eigen::Vector3d& direction) const;
+  // The same, sparse (at most 3 entries a column): for selections of
+  // thousands of nodes on structures of thousands of DOFs.
+  Eigen::SparseMatrix<double> sparse_nodal_directions(const std::vector<int>& nodes,
+                                                      const Eigen::Vector3d& direction) const;
 };
 
 // Element prestress vector, one entry per Model::elements (N, tension +).

@@ -86,8 +86,8 @@ inline ControlData small_plant(int n, DampingKind damping, int steps, const Newm
   std::vector<int> all;
   for (int i = 0; i < n; ++i) all.push_back(i);
   d.candidate_patterns = dof_columns(n, all).sparseView();
-  d.Sbar = displacement_outputs(n, all);
-  d.observation.report = dof_columns(n, all).transpose();
+  d.Sbar = displacement_outputs(n, all).sparseView();
+  d.observation.report = dof_columns(n, all).transpose().sparseView();
   d.observation.objective_weight = Eigen::VectorXd::Ones(n);
   d.system.load = harmonic_load(n, steps, p.dt);
   return d;

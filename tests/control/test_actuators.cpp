@@ -11,6 +11,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace tensegrity {
 namespace {
@@ -84,6 +85,30 @@ TEST(Actuators, CandidateColumnsAreSparseAndEqualEachActuatorAlone) {
     if (nodal)
       EXPECT_EQ(max_diff(alone.patterns, mech.dofs.nodal_directions({all[j].target}, all[j].direction)), 0.0) << j;
   }
+}
+
+// A selection of nodes along a direction: the direction's non-zero
+// components on each node's free axes, nothing stored for a zero component
+// or a fixed axis (checked entry by entry against the DOF map).
+TEST(Actuators, SparseNodalDirectionsHoldTheFreeNonZeroComponentsOnly) {
+  const Model model = parse_model(loaded_prism().dump(), "prism.json");
+  const DofMap dofs(model);
+  std::vector<int> nodes;
+  for (int node = 0; node < static_cast<int>(model.nodes.size()); ++node) nodes.push_back(node);
+  const Eigen::Vector3d d(0.6, 0.0, -0.8);
+  const Eigen::SparseMatrix<double> S = dofs.sparse_nodal_directions(nodes, d);
+  ASSERT_EQ(S.rows(), dofs.count);
+  ASSERT_EQ(S.cols(), static_cast<Eigen::Index>(nodes.size()));
+  long expected_entries = 0;
+  for (size_t j = 0; j < nodes.size(); ++j)
+    for (int a = 0; a < 3; ++a) {
+      const int row = dofs(nodes[j], a);
+      if (row < 0) continue;
+      EXPECT_EQ(S.coeff(row, static_cast<Eigen::Index>(j)), d[a]) << j << " " << a;
+      expected_entries += d[a] != 0.0;
+    }
+  EXPECT_EQ(S.nonZeros(), expected_entries);
+  EXPECT_EQ(max_diff(Eigen::MatrixXd(S), dofs.nodal_directions(nodes, d)), 0.0);
 }
 
 // The same cable as a one-segment clustered cable: its cluster actuator

@@ -46,7 +46,7 @@ Reference reference_run(const ControlData& d, const std::vector<int>& actuators,
   const Eigen::MatrixXd& P = d.system.load;
   const int n = st.dofs(), N = static_cast<int>(P.cols()) - 1;
   const int m = static_cast<int>(actuators.size());
-  ControlledSystem sys{st, Eigen::MatrixXd(d.candidate_patterns)(Eigen::all, actuators), d.Sbar};
+  ControlledSystem sys{st, Eigen::MatrixXd(d.candidate_patterns)(Eigen::all, actuators), Eigen::MatrixXd(d.Sbar)};
   const NewmarkTransition t = newmark_transition(st, p);
   const Fmpc fmpc(sys, p, o);
   Reference r{Eigen::MatrixXd(n, N + 1), Eigen::MatrixXd(m, N + 1)};

@@ -39,9 +39,9 @@ void displace_node2(const Model& model, RunResult& r, int sample, double peak) {
 Observation node2_x(const Model& model, double weight_y) {
   const DofMap dofs(model);
   Observation o;
-  o.report = Eigen::MatrixXd::Zero(2, dofs.count);
-  o.report(0, dofs(1, 0)) = 1.0;
-  o.report(1, dofs(1, 1)) = 1.0;
+  o.report.resize(2, dofs.count);
+  o.report.insert(0, dofs(1, 0)) = 1.0;
+  o.report.insert(1, dofs(1, 1)) = 1.0;
   o.objective_weight = Eigen::Vector2d(1.0, weight_y);
   return o;
 }
@@ -72,7 +72,7 @@ TEST(Validity, AStrutInTensionIsNamed) {
     r.element_forces.row(static_cast<Eigen::Index>(e)).setConstant(prism.elements[e].prestress);
   r.element_forces(1, 7) = 2.0;  // the second strut, last sample
   Observation none;
-  none.report = Eigen::MatrixXd::Zero(0, r.q.rows());
+  none.report.resize(0, r.q.rows());
   none.objective_weight = Eigen::VectorXd(0);
   const Validity v = assess_validity(prism, r, kDt, none, nullptr);
   ASSERT_EQ(v.sign_changes.size(), 1u);
