@@ -632,22 +632,22 @@ ClosestSelfStress closest_self_stress(const Model& model, const Eigen::VectorXd&
 
 namespace {
 
-// check_prestress on the sparse equilibrium matrix; false (r untouched but for
-// what the dense path recomputes) when a sparse eigenvalue solve fails.
-bool sparse_check(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t, const CheckOptions& options,
-                  PrestressReport& r) {
-  const SparseMatrix A = sparse_equilibrium_matrix(model, dofs);
-  const SparseRank rank = sparse_rank(A, options.rank_relative_tolerance);
-  if (!rank.found) return false;
-  r.equilibrium = equilibrium_from_residual(model, dofs, A * t, t);
+// What the dense and sparse paths of check_prestress share once the
+// equilibrium is known: member signs and the tangent stiffness under t.
+void check_signs_and_stiffness(const Model& model, const Eigen::VectorXd& t, const CheckOptions& options,
+                               PrestressReport& r) {
   r.sign_offenders = sign_check(model, t, options.zero_force_relative_tolerance);
   r.signs_ok = r.sign_offenders.empty();
   r.stiffness = stiffness_check(model, t, options.eigenvalue_roundoff_multiple);
-  r.subspaces = counts_from_rank(model, dofs, static_cast<int>(A.rows()), static_cast<int>(A.cols()), rank.rank,
-                                 rank.largest_singular_value, rank.smallest_singular_value);
+}
+
+// The closest self-equilibrated prestress (by `closest`, the path's method)
+// when asked for, and the stiffness under it when one was found.
+template <class Closest>
+void check_closest(const Model& model, const Eigen::VectorXd& t, const CheckOptions& options, PrestressReport& r,
+                   Closest&& closest) {
   if (options.compute_closest) {
-    r.closest = sparse_closest_from(model, dofs, A, r.subspaces.self_stress_count,
-                                    rank.largest_singular_value, t, options);
+    r.closest = closest();
     if (r.closest.status == SelfStressStatus::Found)
       r.stiffness_self_equilibrated = stiffness_check(model, r.closest.prestress_N, options.eigenvalue_roundoff_multiple);
   } else {
@@ -656,6 +656,23 @@ bool sparse_check(const Model& model, const DofMap& dofs, const Eigen::VectorXd&
   }
   if (r.stiffness_self_equilibrated.message.empty() && !r.stiffness_self_equilibrated.evaluated)
     r.stiffness_self_equilibrated.message = "no self-equilibrated prestress to evaluate";
+}
+
+// check_prestress on the sparse equilibrium matrix; false (r untouched but for
+// what the dense path recomputes) when a sparse eigenvalue solve fails.
+bool sparse_check(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t, const CheckOptions& options,
+                  PrestressReport& r) {
+  const SparseMatrix A = sparse_equilibrium_matrix(model, dofs);
+  const SparseRank rank = sparse_rank(A, options.rank_relative_tolerance);
+  if (!rank.found) return false;
+  r.equilibrium = equilibrium_from_residual(model, dofs, A * t, t);
+  check_signs_and_stiffness(model, t, options, r);
+  r.subspaces = counts_from_rank(model, dofs, static_cast<int>(A.rows()), static_cast<int>(A.cols()), rank.rank,
+                                 rank.largest_singular_value, rank.smallest_singular_value);
+  check_closest(model, t, options, r, [&] {
+    return sparse_closest_from(model, dofs, A, r.subspaces.self_stress_count, rank.largest_singular_value, t,
+                               options);
+  });
   return true;
 }
 
@@ -674,21 +691,11 @@ PrestressReport check_prestress(const Model& model, const Eigen::VectorXd& t, co
   if (dofs.count > kDenseStiffnessCheckDofs && sparse_check(model, dofs, t, options, r)) return r;
   Eigen::MatrixXd A = equilibrium_matrix(model, dofs);
   r.equilibrium = equilibrium_from(model, dofs, A, t);
-  r.sign_offenders = sign_check(model, t, options.zero_force_relative_tolerance);
-  r.signs_ok = r.sign_offenders.empty();
-  r.stiffness = stiffness_check(model, t, options.eigenvalue_roundoff_multiple);
+  check_signs_and_stiffness(model, t, options, r);
   Svd svd(A, rank_threshold(A, options.rank_relative_tolerance));
   r.subspaces = counts_from(model, dofs, A, svd);
-  if (options.compute_closest) {
-    r.closest = closest_from(model, dofs, A, r.subspaces.self_stress_count, t, options);
-    if (r.closest.status == SelfStressStatus::Found)
-      r.stiffness_self_equilibrated = stiffness_check(model, r.closest.prestress_N, options.eigenvalue_roundoff_multiple);
-  } else {
-    r.closest.prestress_N = Eigen::VectorXd::Zero(t.size());
-    r.closest.message = "not computed";
-  }
-  if (r.stiffness_self_equilibrated.message.empty() && !r.stiffness_self_equilibrated.evaluated)
-    r.stiffness_self_equilibrated.message = "no self-equilibrated prestress to evaluate";
+  check_closest(model, t, options, r,
+                [&] { return closest_from(model, dofs, A, r.subspaces.self_stress_count, t, options); });
   return r;
 }
 

@@ -62,35 +62,23 @@ SparseMatrix mass_normalized(const Eigen::VectorXd& mass, const SparseMatrix& K)
   return 0.5 * (Kt + KtT);
 }
 
+
+}  // namespace
+
 SparseMatrix shifted(const SparseMatrix& A, double sigma) {
   SparseMatrix I(A.rows(), A.cols());
   I.setIdentity();
   return A - sigma * I;
 }
 
-// (A - sigma I)^-1 x for Spectra, factored once by a sparse LDL^T.
-class ShiftInvert {
- public:
-  using Scalar = double;
-  explicit ShiftInvert(const SparseMatrix& A) : A_(A) {}
-  Eigen::Index rows() const { return A_.rows(); }
-  Eigen::Index cols() const { return A_.cols(); }
-  void set_shift(double sigma) {
-    ldlt_.compute(shifted(A_, sigma));
-    if (ldlt_.info() != Eigen::Success) throw std::runtime_error("shift-invert factorization failed");
-  }
-  void perform_op(const double* x, double* y) const {
-    Eigen::Map<const Eigen::VectorXd> in(x, A_.rows());
-    Eigen::Map<Eigen::VectorXd> out(y, A_.rows());
-    out = ldlt_.solve(in);
-  }
+void SparseShiftInvert::set_shift(double sigma) {
+  ldlt_.compute(shifted(A_, sigma));
+  if (ldlt_.info() != Eigen::Success) throw std::runtime_error("shift-invert factorization failed");
+}
 
- private:
-  const SparseMatrix& A_;
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
-};
-
-}  // namespace
+void SparseShiftInvert::perform_op(const double* x, double* y) const {
+  Eigen::Map<Eigen::VectorXd>(y, A_.rows()) = ldlt_.solve(Eigen::Map<const Eigen::VectorXd>(x, A_.rows()));
+}
 
 SparseMatrix sparse_stiffness(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t) {
   if (t.size() != static_cast<Eigen::Index>(model.elements.size()))
@@ -184,8 +172,8 @@ ExtremeEigenvalues extreme_eigenvalues(const SparseMatrix& A) {
   double sigma = -1e-8 * scale;
   for (int i = 0; i < 40 && eigenvalues_below(A, sigma) != 0; ++i) sigma *= 10.0;
   if (eigenvalues_below(A, sigma) != 0) return e;
-  ShiftInvert op(A);
-  Spectra::SymEigsShiftSolver<ShiftInvert> low(op, 1, ncv, sigma);
+  SparseShiftInvert op(A);
+  Spectra::SymEigsShiftSolver<SparseShiftInvert> low(op, 1, ncv, sigma);
   low.init();
   low.compute(Spectra::SortRule::LargestMagn, 10000, 1e-10);
   if (low.info() != Spectra::CompInfo::Successful) return e;
@@ -208,9 +196,9 @@ Modes lowest_modes(const Eigen::VectorXd& mass, const SparseMatrix& K, int count
     // and the wanted eigenvalues are the ones nearest to it.
     const double scale = std::max(Kt.diagonal().cwiseAbs().mean(), 1e-300);
     const double sigma = -1e-8 * scale;
-    ShiftInvert op(Kt);
+    SparseShiftInvert op(Kt);
     const int ncv = std::min(n, std::max(2 * count + 1, count + 20));
-    Spectra::SymEigsShiftSolver<ShiftInvert> eig(op, count, ncv, sigma);
+    Spectra::SymEigsShiftSolver<SparseShiftInvert> eig(op, count, ncv, sigma);
     eig.init();
     eig.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12, Spectra::SortRule::SmallestAlge);
     if (eig.info() != Spectra::CompInfo::Successful)

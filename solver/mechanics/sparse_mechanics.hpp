@@ -8,6 +8,7 @@
 #include "solver/mechanics/mechanics.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 namespace tensegrity {
@@ -26,6 +27,26 @@ SparseMatrix sparse_equilibrium_matrix(const Model& model, const DofMap& dofs);
 
 // Element force change per unit displacement (rows as element_force_sensitivity).
 SparseMatrix sparse_force_sensitivity(const Model& model, const DofMap& dofs, const Eigen::VectorXd& t);
+
+// A - sigma I.
+SparseMatrix shifted(const SparseMatrix& A, double sigma);
+
+// (A - sigma I)^-1 x for Spectra's shift-invert solvers, factored once per
+// shift by a sparse LDL^T; std::runtime_error when the factorization fails.
+// `A` must outlive the operator.
+class SparseShiftInvert {
+ public:
+  using Scalar = double;
+  explicit SparseShiftInvert(const SparseMatrix& A) : A_(A) {}
+  Eigen::Index rows() const { return A_.rows(); }
+  Eigen::Index cols() const { return A_.cols(); }
+  void set_shift(double sigma);
+  void perform_op(const double* x, double* y) const;
+
+ private:
+  const SparseMatrix& A_;
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
+};
 
 // Number of eigenvalues of K phi = w^2 M phi below omega2 (Sylvester's law of
 // inertia on the LDL^T factors of M^-1/2 K M^-1/2 - omega2 I). -1 when the

@@ -12,30 +12,6 @@
 #include <limits>
 
 namespace tensegrity {
-namespace {
-
-// (G - sigma I)^-1 x for Spectra, by a sparse LDL^T.
-class GramShiftInvert {
- public:
-  using Scalar = double;
-  explicit GramShiftInvert(const SparseMatrix& G) : G_(G) {}
-  Eigen::Index rows() const { return G_.rows(); }
-  Eigen::Index cols() const { return G_.cols(); }
-  void set_shift(double sigma) {
-    SparseMatrix I(G_.rows(), G_.cols());
-    I.setIdentity();
-    ldlt_.compute(G_ - sigma * I);
-  }
-  void perform_op(const double* x, double* y) const {
-    Eigen::Map<Eigen::VectorXd>(y, G_.rows()) = ldlt_.solve(Eigen::Map<const Eigen::VectorXd>(x, G_.rows()));
-  }
-
- private:
-  const SparseMatrix& G_;
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt_;
-};
-
-}  // namespace
 
 SparseRank sparse_rank(const SparseMatrix& A, double relative_tolerance) {
   SparseRank out;
@@ -60,8 +36,8 @@ SparseRank sparse_rank(const SparseMatrix& A, double relative_tolerance) {
     out.largest_singular_value = std::sqrt(std::max(top.eigenvalues()[0], 0.0));
     // G is positive semi-definite: G - sigma I with sigma < 0 factors, and the
     // eigenvalue nearest sigma is the smallest.
-    GramShiftInvert op(G);
-    Spectra::SymEigsShiftSolver<GramShiftInvert> low(op, 1, ncv, -1e-10 * top.eigenvalues()[0]);
+    SparseShiftInvert op(G);
+    Spectra::SymEigsShiftSolver<SparseShiftInvert> low(op, 1, ncv, -1e-10 * top.eigenvalues()[0]);
     low.init();
     low.compute(Spectra::SortRule::LargestMagn, 10000, 1e-10);
     if (low.info() != Spectra::CompInfo::Successful) return out;
