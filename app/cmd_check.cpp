@@ -25,70 +25,63 @@ struct CheckCliOptions {
   int form_finding_limit = kFormFindingMaxUnknowns;
 };
 
-void print_text(const nlohmann::json& r) {
+void print_text(const CheckReport& r) {
   auto yes = [](bool b) { return b ? "pass" : "FAIL"; };
-  const auto& c = r["counts"];
-  std::printf("%s (%s)\n", r["model_name"].get<std::string>().c_str(), r["model"].get<std::string>().c_str());
-  const int members = c["members"].get<int>(), struts = c["struts"].get<int>();
-  const int clustered = c["clustered_cables"].get<int>();
-  std::printf("  %d nodes (%d free), %d free DOFs; %d members (%d struts, %d cables)", c["nodes"].get<int>(),
-              c["free_nodes"].get<int>(), r["dof_count"].get<int>(), members, struts, members - struts);
-  if (clustered > 0)
-    std::printf(" and %d clustered cables over %d segments", clustered, c["segments"].get<int>() - members);
+  const ElementCounts& c = r.counts;
+  std::printf("%s (%s)\n", r.model_name.c_str(), r.model.c_str());
+  std::printf("  %d nodes (%d free), %d free DOFs; %d members (%d struts, %d cables)", c.nodes, c.free_nodes,
+              r.dof_count, c.members, c.struts, c.members - c.struts);
+  if (c.clustered_cables > 0)
+    std::printf(" and %d clustered cables over %d segments", c.clustered_cables, c.segments - c.members);
   std::printf("\n");
-  const auto& eq = r["equilibrium_matrix"];
+  const SubspaceCounts& eq = r.equilibrium_matrix;
   std::printf("  equilibrium matrix: rank %d, %d self-stress state(s), %d mechanism(s) (%d rigid-body)\n",
-              eq["rank"].get<int>(), eq["self_stress_count"].get<int>(), eq["mechanism_count"].get<int>(),
-              eq["rigid_body_mode_count"].get<int>());
+              eq.equilibrium_matrix_rank, eq.self_stress_count, eq.mechanism_count, eq.rigid_body_mode_count);
   std::printf("  [%s] equilibrium: max residual %.6g N at node %d (%.3g of the largest force %.6g N; tolerance %.1g)\n",
-              yes(r["checks"]["equilibrium"]), r["equilibrium_residual_max_N"].get<double>(),
-              r["equilibrium_residual_max_node"].get<int>(), r["equilibrium_residual_relative"].get<double>(),
-              r["max_member_force_N"].get<double>(), r["equilibrium_tolerance_relative"].get<double>());
-  std::printf("  [%s] signs: %zu offender(s)\n", yes(r["checks"]["signs"]), r["sign_offenders"].size());
-  for (const auto& s : r["sign_offenders"])
-    std::printf("         %s: %s (%.6g N)\n", s["label"].get<std::string>().c_str(),
-                s["problem"].get<std::string>().c_str(), s["force_N"].get<double>());
-  std::printf("  [%s] stability: min stiffness eigenvalue %.6g N/m (%d non-positive)\n", yes(r["checks"]["stability"]),
-              r["min_stiffness_eigenvalue"].get<double>(), r["stiffness"]["nonpositive_eigenvalue_count"].get<int>());
-  if (!r["frequencies_hz"].empty()) {
+              yes(r.equilibrium_ok()), r.equilibrium.residual_max_N, r.equilibrium.residual_max_node_id,
+              r.equilibrium.residual_relative, r.equilibrium.max_member_force_N, r.tolerance);
+  std::printf("  [%s] signs: %zu offender(s)\n", yes(r.signs_ok), r.sign_offenders.size());
+  for (const auto& s : r.sign_offenders)
+    std::printf("         %s: %s (%.6g N)\n", s.element.label.c_str(), s.problem.c_str(), s.force_N);
+  std::printf("  [%s] stability: min stiffness eigenvalue %.6g N/m (%d non-positive)\n", yes(r.stable()),
+              r.stiffness.min_eigenvalue_N_per_m, r.stiffness.nonpositive_eigenvalue_count);
+  if (!r.frequencies_hz.empty()) {
     std::printf("  frequencies (Hz):");
-    for (const auto& f : r["frequencies_hz"]) std::printf(" %.4g", f.get<double>());
+    for (double f : r.frequencies_hz) std::printf(" %.4g", f);
     std::printf("\n");
   }
-  const auto& cp = r["corrected_prestress"];
-  if (cp["status"] == "found") {
+  if (r.corrected && r.corrected->found()) {
+    const CorrectedPrestress& cp = *r.corrected;
     std::printf("  closest self-equilibrated prestress: moves the given forces by max %.6g N (relative %.3g); "
                 "its residual %.3g N, min stiffness eigenvalue %.6g N/m\n",
-                cp["max_abs_change_N"].get<double>(), cp["relative_change"].get<double>(),
-                cp["equilibrium_residual_max_N"].get<double>(), cp["min_stiffness_eigenvalue"].get<double>());
-  } else {
-    std::printf("  closest self-equilibrated prestress: none (%s)\n", cp["message"].get<std::string>().c_str());
+                cp.max_abs_change_N, cp.relative_change, cp.equilibrium_residual_max_N,
+                cp.stiffness.min_eigenvalue_N_per_m);
+  } else if (r.corrected) {
+    std::printf("  closest self-equilibrated prestress: none (%s)\n", r.corrected->message.c_str());
   }
-  if (r.contains("form_finding") && r["form_finding"].contains("skipped")) {
-    std::printf("  form-finding: %s\n", r["form_finding"]["message"].get<std::string>().c_str());
-  } else if (r.contains("form_finding")) {
-    const auto& ff = r["form_finding"];
+  if (r.form_finding && r.form_finding->skipped) {
+    std::printf("  form-finding: %s\n", r.form_finding->message.c_str());
+  } else if (r.form_finding) {
+    const FormFindingRecord& ff = *r.form_finding;
     std::printf("  form-finding (given forces, %d coordinates free, %d held): %s; residual %.3g N, max node movement %.6g m (node %d)\n",
-                ff["unknown_count"].get<int>(), ff["held_count"].get<int>(), ff["message"].get<std::string>().c_str(),
-                ff["residual_max_N"].get<double>(), ff["max_node_movement_m"].get<double>(),
-                ff["max_movement_node"].get<int>());
+                ff.unknown_count, ff.held_count, ff.message.c_str(), ff.residual_max_N, ff.max_node_movement_m,
+                ff.max_movement_node);
   }
-  std::printf("  => %s\n", r["passed"].get<bool>() ? "all checks pass" : "some checks FAIL");
+  std::printf("  => %s\n", r.passed() ? "all checks pass" : "some checks FAIL");
 }
 
 int run_check(const CheckCliOptions& o) {
   Model m = load_model(o.model);
-  CheckFileOptions co;
+  CheckReportOptions co;
   co.model_path = o.model;
   co.frequencies = o.frequency_count;
   co.tolerance = o.tolerance;
   co.form_finding = o.form_finding;
   co.form_finding_max_unknowns = o.form_finding_limit;
-  const nlohmann::json report = check_json(m, co);
-  const bool passed = report["passed"].get<bool>();
-  if (o.output.json) print_json(report);
-  else if (o.output.text() || !passed) print_text(report);  // --quiet: the text only when a check fails
-  return passed ? kExitOk : kExitCheckFailed;
+  const CheckReport report = check_model(m, co);
+  if (o.output.json) print_json(to_json(report));
+  else if (o.output.text() || !report.passed()) print_text(report);  // --quiet: the text only when a check fails
+  return report.passed() ? kExitOk : kExitCheckFailed;
 }
 
 RegisterCommand reg("check", "Validate a model and check its prestress: equilibrium, signs, stability, frequencies",

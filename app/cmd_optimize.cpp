@@ -11,7 +11,8 @@
 #include "solver/mechanics/run_checks.hpp"
 #include "solver/model/limits.hpp"
 #include "solver/io/optimize_files.hpp"
-#include "solver/io/search_description.hpp"
+#include "solver/io/file_names.hpp"
+#include "solver/placement/search_summary.hpp"
 #include "solver/placement/afsa.hpp"
 #include "solver/placement/placement_search.hpp"
 
@@ -52,26 +53,18 @@ struct OptimizeOptions {
   bool quiet = false, json = false;
 };
 
-nlohmann::json settings_json(const std::string& method, const OptimizeOptions& o,
-                             long random_evaluations) {
-  nlohmann::json s;
-  s["threads"] = o.afsa.threads;
+// The method's options as run (optimize.json's settings, docs/optimize-format.md).
+SearchSettings search_settings(const std::string& method, const OptimizeOptions& o, long random_evaluations) {
+  SearchSettings s;
+  s.threads = o.afsa.threads;
   if (method == "afsa") {
-    s["fish"] = o.afsa.fish;
-    s["generations"] = o.afsa.generations;
-    s["try_number"] = o.afsa.try_number;
-    s["step"] = o.afsa.step;
-    s["delta"] = o.afsa.delta;
-    s["visual"] = o.afsa.visual;
-    s["congestion"] = o.congestion;
-    s["move_units"] = to_string(o.afsa.move_units);
-    s["stall_generations"] = o.afsa.stall_generations;  // 0: off
-    s["seed"] = o.afsa.seed;
+    s.afsa = afsa_settings(o.afsa);
+    s.seed = o.afsa.seed;
   } else if (method == "random") {
-    s["evaluations"] = random_evaluations;
-    s["seed"] = o.afsa.seed;
+    s.evaluations = random_evaluations;
+    s.seed = o.afsa.seed;
   } else if (method == "exhaustive") {
-    s["max_evaluations"] = o.max_evaluations;
+    s.max_evaluations = o.max_evaluations;
   }
   return s;
 }
@@ -104,20 +97,21 @@ nlohmann::json search_summary(const SearchResult& r) {
 }
 
 // The --json summary (docs/cli.md); optimize.json holds everything.
-nlohmann::json optimize_summary(const OptimizeOptions& o, const OptimizeOutput& out,
+nlohmann::json optimize_summary(const OptimizeOptions& o, const SearchRecord& out,
+                                const std::vector<placement::SearchResult>& runs,
                                 const std::vector<std::string>& best) {
   nlohmann::json j = summary_json("optimize");
   j["model"] = o.model;
   j["model_name"] = out.model_name;
   j["actuator_count"] = o.count;
   j["best_actuators"] = best;
-  j.update(search_summary(out.result));
+  j.update(search_summary(runs.front()));
   nlohmann::json comparison = nlohmann::json::array();
-  for (const auto& c : out.comparison) comparison.push_back(search_summary(c));
+  for (size_t k = 1; k < runs.size(); ++k) comparison.push_back(search_summary(runs[k]));
   j["comparison"] = comparison;
-  if (!out.verification.is_null()) j["verification"] = out.verification;
+  if (out.verification) j["verification"] = to_json(out).at("verification");
   j["out"] = o.out;
-  j["files"] = {{"optimize", (std::filesystem::path(o.out) / "optimize.json").string()}};
+  j["files"] = {{"optimize", (std::filesystem::path(o.out) / kOptimizeFile).string()}};
   return j;
 }
 
@@ -187,7 +181,9 @@ int run_optimize(OptimizeOptions o) {
   long afsa_evaluations = -1;
   auto run_method = [&](const std::string& method) {
     EvaluationCache cache([&shared](const Placement& p) { return shared(p); });
-    const std::string unit = history_step_name(method);
+    SearchMethod kind = SearchMethod::Afsa;
+    parse_search_method(method, kind);
+    const std::string unit = history_step_name(kind);
     ProgressReporter bar("optimize " + method, unit == "generation" ? "generations" : unit, o.quiet);
     Progress progress = [&bar](long d, long t, double b) { bar(d, t, b); };
     SearchResult r;
@@ -220,19 +216,21 @@ int run_optimize(OptimizeOptions o) {
     return r;
   };
 
-  OptimizeOutput out = search_description(problem, o.model, model.name, o.count);
-  if (!out.excluded_labels.empty() && !o.quiet) {
+  SearchRecord out = search_description(problem, o.model, model.name, o.count);
+  if (!out.excluded.empty() && !o.quiet) {
     std::string ids;
-    for (const auto& l : out.excluded_labels) ids += " " + l;
+    for (const auto& l : out.excluded) ids += " " + l;
     std::fprintf(stderr, "optimize: free nodes%s cannot push along the actuator direction and are "
                  "not candidates\n", ids.c_str());
   }
-  out.result = run_method(o.method);
-  out.settings = settings_json(o.method, o, o.method == "random" ? out.result.evaluations : 0);
-  out.settings["plant_setup_s"] = setup_s;
-  out.settings["input_timing"] = input_timing_name(po.fmpc.timing);
-  out.settings["prediction_horizon"] = po.fmpc.prediction_horizon;
-  out.settings["control_horizon"] = po.fmpc.control_horizon;
+  const SearchResult result = run_method(o.method);
+  std::vector<SearchResult> others;
+  out.settings = search_settings(o.method, o, o.method == "random" ? result.evaluations : 0);
+  out.settings.plant_setup_s = setup_s;
+  out.settings.input_timing = po.fmpc.timing;
+  out.settings.prediction_horizon = po.fmpc.prediction_horizon;
+  out.settings.control_horizon = po.fmpc.control_horizon;
+  out.settings.prestress = state.mode;
   if (o.compare) {
     for (const char* m : {"afsa", "exhaustive", "random", "greedy"}) {
       if (m == o.method) continue;
@@ -242,25 +240,27 @@ int run_optimize(OptimizeOptions o) {
                      static_cast<unsigned long long>(o.max_evaluations));
         continue;
       }
-      out.comparison.push_back(run_method(m));
+      others.push_back(run_method(m));
     }
   }
-  const std::vector<std::string> best = problem.labels(out.result.best);
-  out.best_run = run_json(problem, problem.run(out.result.best), best);
-  out.uncontrolled = run_json(problem, problem.problem().uncontrolled(), {});
-  out.settings["prestress"] = prestress_mode_name(state.mode);
+  record_search(out, result);
+  record_comparison(out, result, others);
+  const std::vector<std::string> best = problem.labels(result.best);
+  record_runs(out, problem, result.best);
   if (!o.verify.empty()) {
     if (!o.quiet)
       std::fprintf(stderr, "optimize: verifying the %d best placements on the nonlinear structure\n", o.verify_count);
     const PlacementVerification v = verify_on_nonlinear(problem, shared.best(o.verify_count), state.rest_lengths);
-    out.verification = verification_json(v, prestress_mode_name(state.mode));
+    out.verification = verification_record(v, state.mode);
     if (!o.json && !o.quiet)
       std::printf("nonlinear check of the %zu best: the linear best is %s on the structure (rank correlation %.3f)\n",
                 v.placements.size(), v.best_holds ? "also the best" : "NOT the best", v.spearman);
   }
   write_optimize_file(o.out, out);
   if (o.json) {
-    print_json(optimize_summary(o, out, problem.labels(out.result.best)));
+    std::vector<SearchResult> runs{result};
+    runs.insert(runs.end(), others.begin(), others.end());
+    print_json(optimize_summary(o, out, runs, best));
     return kExitOk;
   }
   if (o.quiet) return kExitOk;
@@ -269,9 +269,9 @@ int run_optimize(OptimizeOptions o) {
   for (const auto& l : best) ids += (ids.empty() ? "" : " ") + l;
   std::printf("%s: actuators %s, objective %.6g (%ld evaluations, %ld cache hits, "
               "%.2f s)\n",
-              o.method.c_str(), ids.c_str(), out.result.best_objective, out.result.evaluations,
-              out.result.cache_hits, out.result.wall_time_s);
-  for (const auto& c : out.comparison)
+              o.method.c_str(), ids.c_str(), result.best_objective, result.evaluations,
+              result.cache_hits, result.wall_time_s);
+  for (const auto& c : others)
     std::printf("  %s: objective %.6g (%ld evaluations, %.2f s)\n", c.method.c_str(),
                 c.best_objective, c.evaluations, c.wall_time_s);
   return kExitOk;

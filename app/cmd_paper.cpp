@@ -21,11 +21,13 @@
 #include "reports/view3d.hpp"
 #include "solver/control/case_run.hpp"
 #include "solver/io/atomic_file.hpp"
-#include "solver/io/case_files.hpp"
+#include "solver/control/case_record.hpp"
+#include "solver/io/file_names.hpp"
+#include "solver/io/result_files.hpp"
 #include "solver/io/check_file.hpp"
 #include "solver/io/json_file.hpp"
 #include "solver/io/optimize_files.hpp"
-#include "solver/io/search_description.hpp"
+#include "solver/placement/search_summary.hpp"
 #include "solver/io/study_file.hpp"
 #include "solver/mechanics/prestress_state.hpp"
 #include "solver/model/model.hpp"
@@ -184,9 +186,9 @@ std::string write_case(Structure& s, const ActuatorSet& actuators) {
   CaseInfo info;
   info.model_path = s.model_path;
   info.setup_s = s.setup_s;
-  const CaseRecord rec = record_case(*s.problem, run, info);
+  const SimulationRecord rec = record_case(*s.problem, run, info);
   const std::string folder = case_folder(rec.history.actuator_labels);
-  write_simulation((s.dir / folder).string(), rec.result, rec.history);
+  write_simulation((s.dir / folder).string(), rec);
   s.cases.push_back(folder);
   if (s.log) (*s.log)(s.key + ": case " + std::to_string(s.cases.size()) + " " + folder + " (objective " +
                       std::to_string(rec.result.objective) + ")");
@@ -212,10 +214,10 @@ std::unique_ptr<Structure> load_structure(const PaperOptions& o, const StudyPlan
 
 void write_check(const Structure& s) {
   fs::create_directories(s.dir);
-  CheckFileOptions co;
+  CheckReportOptions co;
   co.model_path = s.model_path;
   co.form_finding = false;  // the report does not show it; `check` has it
-  write_file_atomically((s.dir / reports::kCheckFile).string(), check_json(s.model(), co).dump(2) + "\n");
+  write_check_file((s.dir / kCheckFile).string(), check_model(s.model(), co));
 }
 
 // Beams (section 5.1): uncontrolled, FMPC at 28 31 32 33 (Table 4, Figure 4)
@@ -240,25 +242,28 @@ void run_beam(Structure& s, const reports::PaperTables& paper, const Log& log) {
   log(s.model().name + ": " + std::to_string(n + 2) + " simulate runs written");
 }
 
-nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s) {
+nlohmann::json afsa_settings_json(const AfsaOptions& a) {
   return {{"threads", a.threads},       {"fish", a.fish},   {"generations", a.generations},
           {"try_number", a.try_number}, {"step", a.step},   {"delta", a.delta},
-          {"visual", a.visual},         {"congestion", a.congestion == Congestion::AsPrinted ? "as-printed" : "food-share"},
-          {"move_units", to_string(a.move_units)},          {"stall_generations", a.stall_generations},
-          {"seed", a.seed},
-          {"plant_setup_s", setup_s}};
+          {"visual", a.visual},         {"congestion", afsa_congestion_name(a.congestion)},
+          {"move_units", afsa_move_units_name(a.move_units)}, {"stall_generations", a.stall_generations},
+          {"seed", a.seed}};
 }
 
 // A search's settings as `optimize` writes them (docs/optimize-format.md):
 // with the FMPC settings and the prestress its objective was computed with.
-nlohmann::json afsa_settings(const AfsaOptions& a, double setup_s, const Model& model) {
-  nlohmann::json j = afsa_settings(a, setup_s);
+SearchSettings afsa_search_settings(const AfsaOptions& a, double setup_s, const Model& model) {
+  SearchSettings s;
+  s.threads = a.threads;
+  s.afsa = afsa_settings(a);
+  s.seed = a.seed;
+  s.plant_setup_s = setup_s;
   const ProblemOptions po = problem_options(model);
-  j["input_timing"] = input_timing_name(po.fmpc.timing);
-  j["prediction_horizon"] = po.fmpc.prediction_horizon;
-  j["control_horizon"] = po.fmpc.control_horizon;
-  j["prestress"] = prestress_mode_name(PrestressMode::AsGiven);
-  return j;
+  s.input_timing = po.fmpc.timing;
+  s.prediction_horizon = po.fmpc.prediction_horizon;
+  s.control_horizon = po.fmpc.control_horizon;
+  s.prestress = PrestressMode::AsGiven;
+  return s;
 }
 
 // The beams' AFSA-best 4-actuator placement (the paper searched only the
@@ -270,18 +275,18 @@ void search_beam(Structure& s, const AfsaOptions& a, const Log& log) {
   PlacementProblem problem(s.model(), PlacementObjectiveSpec{});
   EvaluationCache cache([&problem](const Placement& x) { return problem(x); });
   const int count = 4;
-  OptimizeOutput out = search_description(problem, s.model_path, s.model().name, count);
-  out.result = afsa_search(problem.candidate_count(), count, cache, a, Progress{});
-  out.settings = afsa_settings(a, 0.0, s.model());
-  out.settings["store_placements_before"] = 0;
-  const std::vector<std::string> best = problem.labels(out.result.best);
-  out.best_run = run_json(problem, problem.run(out.result.best), best);
-  out.uncontrolled = run_json(problem, problem.problem().uncontrolled(), {});
+  SearchRecord out = search_description(problem, s.model_path, s.model().name, count);
+  const SearchResult result = afsa_search(problem.candidate_count(), count, cache, a, Progress{});
+  out.settings = afsa_search_settings(a, 0.0, s.model());
+  out.settings.store_placements_before = 0;
+  record_search(out, result);
+  const std::vector<std::string> best = problem.labels(result.best);
+  record_runs(out, problem, result.best);
   write_optimize_file((s.dir / "afsa_4").string(), out);
-  s.afsa_best = problem.actuators(out.result.best);
+  s.afsa_best = problem.actuators(result.best);
   write_case(s, s.afsa_best);
   log(s.model().name + ": AFSA 4 actuators, " + std::to_string(a.fish) + " fish x " + std::to_string(a.generations) +
-      " generations: best " + case_folder(best) + ", objective " + std::to_string(out.result.best_objective));
+      " generations: best " + case_folder(best) + ", objective " + std::to_string(result.best_objective));
 }
 
 struct CsvTableColumn {
@@ -331,10 +336,11 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
                                                  ", best " + std::to_string(best));
       last = tenth;
     };
-    OptimizeOutput out = search_description(problem, s.model_path, s.model().name, count);
-    out.result = afsa_search(n, count, cache, a, progress);
-    out.settings = afsa_settings(a, setup_s, s.model());
-    out.settings["store_placements_before"] = store_before;  // > 0: wall time covers new placements only
+    SearchRecord out = search_description(problem, s.model_path, s.model().name, count);
+    const SearchResult result = afsa_search(n, count, cache, a, progress);
+    out.settings = afsa_search_settings(a, setup_s, s.model());
+    out.settings.store_placements_before = store_before;  // > 0: wall time covers new placements only
+    std::vector<SearchResult> certificate;
     if (certify) {
       EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
       ExhaustiveOptions e;
@@ -342,17 +348,18 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
       log("exhaustive search over all " + std::to_string(binomial(n, count)) + " placements of " +
           std::to_string(count) + " actuators");
       ProgressReporter bar("paper exhaustive " + std::to_string(count) + " actuators", "placements", log.quiet());
-      out.comparison.push_back(exhaustive_search(n, count, ecache, e,
-                                                 [&bar](long d, long t, double b) { bar(d, t, b); }));
+      certificate.push_back(exhaustive_search(n, count, ecache, e,
+                                              [&bar](long d, long t, double b) { bar(d, t, b); }));
     }
-    const std::vector<std::string> best = problem.labels(out.result.best);
-    out.best_run = run_json(problem, problem.run(out.result.best), best);
-    out.uncontrolled = run_json(problem, problem.problem().uncontrolled(), {});
+    record_search(out, result);
+    record_comparison(out, result, certificate);
+    const std::vector<std::string> best = problem.labels(result.best);
+    record_runs(out, problem, result.best);
     write_optimize_file((s.dir / folder).string(), out);
     s.optimizations.push_back(folder);
-    log(label + ": best " + case_folder(best) + ", objective " + std::to_string(out.result.best_objective));
-    found.insert(out.result.best);
-    return out.result;
+    log(label + ": best " + case_folder(best) + ", objective " + std::to_string(result.best_objective));
+    found.insert(result.best);
+    return result;
   };
 
   SearchResult figure7;
@@ -436,14 +443,14 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
 void run_plant_comparison(const Structure& s, const std::vector<int>& paper_set, const Log& log) {
   const fs::path dir = s.dir / kPlantComparisonDir;
   PlantComparisonFile file;
-  file.prestress = prestress_mode_name(PrestressMode::Settled);
+  file.prestress = PrestressMode::Settled;
   std::unique_ptr<PrestressState> state;
   std::unique_ptr<ControlProblem> problem;
   double setup_s = 0.0;
   try {
     const auto t = Clock::now();
     state = std::make_unique<PrestressState>(prestress_state(s.model(), PrestressMode::Settled));
-    file.settle = prestress_json(*state);
+    file.settle = prestress_record(*state);
     problem = std::make_unique<ControlProblem>(state->model, problem_options(state->model));
     setup_s = std::chrono::duration<double>(Clock::now() - t).count();
   } catch (const std::exception& e) {
@@ -460,9 +467,9 @@ void run_plant_comparison(const Structure& s, const std::vector<int>& paper_set,
     for (const auto& [role, actuators] : cases) {
       if (role == "afsa" && actuators.empty()) continue;
       PlantRun run;
-      run.plant = plant_kind_name(kind);
+      run.plant = kind;
       run.role = role;
-      run.folder = run.plant + "_" + role;
+      run.folder = std::string(plant_kind_name(kind)) + "_" + role;
       run.actuators = actuator_labels(state->model, actuators);
       try {
         CasePlant plant;
@@ -471,11 +478,11 @@ void run_plant_comparison(const Structure& s, const std::vector<int>& paper_set,
         const CaseRun r = run_case(*problem, actuators, case_options(state->model), plant);
         CaseInfo info;
         info.model_path = s.model_path;
-        info.label = run.plant + " plant, settled prestress, " + (role == "uncontrolled" ? role : role + " " + default_case_label(run.actuators));
+        info.label = std::string(plant_kind_name(kind)) + " plant, settled prestress, " +
+                     (role == "uncontrolled" ? role : role + " " + default_case_label(run.actuators));
         info.setup_s = setup_s;
         info.prestress = file.settle;
-        const CaseRecord rec = record_case(*problem, r, info);
-        write_simulation((dir / run.folder).string(), rec.result, rec.history);
+        write_simulation((dir / run.folder).string(), record_case(*problem, r, info));
       } catch (const std::exception& e) {
         run.ok = false;
         run.reason = e.what();
@@ -499,7 +506,7 @@ void render_structure(const Structure& s, const StudyPlan& plan, const Log& log)
   rest.animation.height = plan.height;
   rest.progress = false;
   render::run_render_job(rest, sink);
-  fs::rename(s.dir / "picture" / "frame_000000.png", s.dir / reports::kPictureFile);
+  fs::rename(s.dir / "picture" / "frame_000000.png", s.dir / kPictureFile);
   fs::remove_all(s.dir / "picture");
 
   render::RenderJob job = rest;
@@ -653,16 +660,13 @@ int run_paper(const PaperOptions& given) {
   meta["parameters"] = {{"quick", o.quick},
                         {"end_time_s", plan.end_time_s},
                         {"structures", per},
-                        {"figure7_afsa", afsa_settings(plan.figure7, 0.0)},
-                        {"table11_afsa", afsa_settings(plan.table11, 0.0)},
-                        {"beams_afsa", afsa_settings(plan.beams, 0.0)},
+                        {"figure7_afsa", afsa_settings_json(plan.figure7)},
+                        {"table11_afsa", afsa_settings_json(plan.table11)},
+                        {"beams_afsa", afsa_settings_json(plan.beams)},
                         {"table10_cases", plan.table10.size()},
                         {"table10_seeds", plan.table10_seeds},
                         {"threads", o.threads},
                         {"hardware_threads", std::thread::hardware_concurrency()}};
-  meta["parameters"]["figure7_afsa"].erase("plant_setup_s");
-  meta["parameters"]["table11_afsa"].erase("plant_setup_s");
-  meta["parameters"]["beams_afsa"].erase("plant_setup_s");
   meta["seeds"] = seeds;
   meta["tied_optima"] = tied;
   meta["timings_s"] = timings.json();

@@ -28,14 +28,10 @@ int run_report(const ReportOptions& o) {
   reports::ReportAssets assets = reports::load_assets(TENSEGRITY_SOURCE_DIR);
   reports::CheckProvider checks;
   if (o.checks)
-    checks = [](const std::string& model_path) -> nlohmann::json {
-      try {
-        CheckFileOptions co;
-        co.form_finding = false;  // the report does not show it
-        return check_json(load_model(model_path), co);
-      } catch (const std::exception& e) {
-        return nlohmann::json{{"error", std::string("checks not computed: ") + e.what()}};
-      }
+    checks = [](const std::string& model_path) {
+      CheckReportOptions co;
+      co.form_finding = false;  // the report does not show it
+      return check_model(load_model(model_path), co);
     };
   reports::ReportInput in = reports::collect_report(o.dirs, checks);
   if (!o.title.empty()) in.title = o.title;

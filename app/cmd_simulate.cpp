@@ -9,7 +9,9 @@
 #include "app/progress.hpp"
 #include "solver/control/case_run.hpp"
 #include "solver/control/run_memory.hpp"
-#include "solver/io/case_files.hpp"
+#include "solver/control/case_record.hpp"
+#include "solver/io/file_names.hpp"
+#include "solver/io/result_files.hpp"
 #include "solver/mechanics/mechanics.hpp"
 #include "solver/mechanics/run_checks.hpp"
 #include "solver/model/model.hpp"
@@ -88,21 +90,21 @@ int run_simulate(const SimulateOptions& o) {
   CaseInfo info;
   info.model_path = o.model;
   info.label = o.case_label;
-  info.prestress = prestress_json(state);
+  info.prestress = prestress_record(state);
   info.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
   const CaseRun run = run_case(problem, actuators, co, plant);
-  const CaseRecord rec = record_case(problem, run, info);
-  write_simulation(o.out, rec.result, rec.history);
+  const SimulationRecord rec = record_case(problem, run, info);
+  write_simulation(o.out, rec);
 
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const std::string result_file = (fs::path(o.out) / "result.json").string();
+  const std::string result_file = (fs::path(o.out) / kResultFile).string();
   const std::string history_file = (fs::path(o.out) / rec.result.history).string();
   if (o.output.json) {
     nlohmann::json j = summary_json("simulate");
     j["model"] = o.model;
     j["model_name"] = model.name;
     j["case"] = rec.result.case_label;
-    j["controller"] = rec.result.controller;
+    j["controller"] = controller_name(rec.result.controller);
     j["plant"] = plant_kind_name(plant.kind);
     j["prestress"] = prestress_mode_name(state.mode);
     j["steps"] = problem.steps();
@@ -113,7 +115,7 @@ int run_simulate(const SimulateOptions& o) {
     j["validity"] = verdict_name(run.validity.overall());
     nlohmann::json acts = nlohmann::json::array();
     for (const auto& a : rec.result.actuators)
-      acts.push_back({{"label", a.label}, {"unit", a.unit}, {"peak", a.peak}, {"rms", a.rms}});
+      acts.push_back({{"label", a.label}, {"unit", a.unit()}, {"peak", a.peak}, {"rms", a.rms}});
     j["actuators"] = acts;
     j["out"] = o.out;
     j["files"] = {{"result", result_file}, {"history", history_file}};
@@ -135,8 +137,7 @@ int run_simulate(const SimulateOptions& o) {
   std::printf("\n");
   std::printf("validity: %s\n", verdict_name(run.validity.overall()));
   for (const auto& a : rec.result.actuators)
-    std::printf("actuator %s: peak %.6g %s, rms %.6g %s\n", a.label.c_str(), a.peak, a.unit.c_str(), a.rms,
-                a.unit.c_str());
+    std::printf("actuator %s: peak %.6g %s, rms %.6g %s\n", a.label.c_str(), a.peak, a.unit(), a.rms, a.unit());
   std::printf("wrote %s and %s (%.3f s)\n", result_file.c_str(), history_file.c_str(), total_s);
   return kExitOk;
 }

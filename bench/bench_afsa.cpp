@@ -5,7 +5,7 @@
 // - one placement evaluation (one closed-loop run);
 // - the search's own overhead on a trivial objective.
 #include "solver/placement/afsa.hpp"
-#include "solver/io/optimize_files.hpp"
+#include "solver/placement/placement_problem.hpp"
 #include "solver/placement/placement_search.hpp"
 
 #include <benchmark/benchmark.h>

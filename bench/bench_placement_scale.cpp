@@ -232,7 +232,7 @@ void BM_ScaleTower(benchmark::State& state) {
       beats_swap += a.best_objective < s.best_objective;
       std::printf("tower %d layers, %d candidates, seed %d: afsa (%s units) %.6g (%ld evaluations, %ld "
                   "generations, %s), random %.6g (%ld), greedy-swap %.6g (%ld, %s)",
-                  layers, n, seed, to_string(o.move_units), a.best_objective, a.evaluations,
+                  layers, n, seed, afsa_move_units_name(o.move_units), a.best_objective, a.evaluations,
                   a.history.back().step, a.stop_reason.c_str(), r.best_objective, r.evaluations,
                   s.best_objective, s.evaluations, s.stop_reason.c_str());
       if (contrast) {

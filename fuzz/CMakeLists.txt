@@ -15,16 +15,16 @@ find_package(nlohmann_json 3 REQUIRED)
 
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-# The whole model layer (the loader's helpers grow with the format) and the
-# result and optimize readers.
-file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS ${ROOT}/solver/model/*.cpp)
+# The whole model layer (the loader's helpers grow with the format), the
+# records the readers fill, and the result and optimize readers.
+file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS ${ROOT}/solver/model/*.cpp ${ROOT}/solver/records/*.cpp)
 add_library(fuzzed_readers STATIC
   ${MODEL_SOURCES}
   ${ROOT}/solver/io/atomic_file.cpp
+  ${ROOT}/solver/io/file_format.cpp
   ${ROOT}/solver/io/json_file.cpp
   ${ROOT}/solver/io/result_files.cpp
-  ${ROOT}/solver/io/optimize_files.cpp
-  ${ROOT}/solver/placement/placement_search.cpp)  # binomial(), used by the optimize writer
+  ${ROOT}/solver/io/optimize_files.cpp)
 target_include_directories(fuzzed_readers PUBLIC ${ROOT})
 target_link_libraries(fuzzed_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(fuzzed_readers PUBLIC ${SANITIZERS} -fsanitize=fuzzer-no-link -g -O1)

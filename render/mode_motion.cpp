@@ -59,7 +59,7 @@ ModeMotion mode_motion(const Model& model, const ModeMotionOptions& o) {
   char label[96];
   std::snprintf(label, sizeof label, "mode %d, %.4g Hz", o.mode, m.frequency_hz);
   s.case_label = label;
-  s.controller = "none";
+  s.controller = Controller::None;
   s.observed_direction = model.control.observed_direction;
   for (int i : model.control.observed_nodes) s.observed_ids.push_back(model.nodes[i].id);
   const std::vector<int> free = model.free_nodes();

@@ -1,5 +1,6 @@
 #include "render/result_reader.hpp"
 
+#include "solver/io/file_names.hpp"
 #include "solver/io/result_files.hpp"
 
 #include <cmath>
@@ -16,10 +17,10 @@ bool ResultSeries::any_nodal_actuator() const {
 ResultSeries read_result(const std::string& dir, const Model& model) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw ModelError(dir, "", "result directory does not exist");
-  const SimulationFiles files = read_simulation(dir);
+  const SimulationRecord files = read_simulation(dir);
   const SimulationResult& s = files.result;
   const TimeHistory& h = files.history;
-  const std::string file = (fs::path(dir) / "result.json").string();
+  const std::string file = (fs::path(dir) / kResultFile).string();
   const std::string hfile = (fs::path(dir) / s.history).string();
   if (s.model_name != model.name)
     throw ModelError(file, "model_name",
@@ -41,8 +42,8 @@ ResultSeries read_result(const std::string& dir, const Model& model) {
   for (size_t a = 0; a < s.actuators.size(); ++a) {
     const ActuatorRecord& rec = s.actuators[a];
     const std::string place = "actuators[" + std::to_string(a) + "]";
-    const Eigen::Vector3d d = rec.kind == "nodal-force" ? rec.direction : model.control.actuator_direction;
-    if (rec.kind == "nodal-force" && !(d.norm() > 0.0)) throw ModelError(file, place + ".direction", "must not be zero");
+    const Eigen::Vector3d d = rec.force() ? rec.direction : model.control.actuator_direction;
+    if (rec.force() && !(d.norm() > 0.0)) throw ModelError(file, place + ".direction", "must not be zero");
     Actuator act = parse_actuator(model, rec.label, d.normalized(), file, place + ".label");
     r.actuators.push_back(act);
     r.actuator_labels.push_back(rec.label);
@@ -68,7 +69,7 @@ ResultSeries read_result(const std::string& dir, const Model& model) {
   r.f = h.inputs;
   r.N = h.element_forces;
   r.reference_offset.assign(model.nodes.size(), Eigen::Vector3d::Zero());
-  for (const auto& [id, xyz] : s.reference_xyz) {
+  for (const auto& [id, xyz] : s.reference_xyz()) {
     auto it = model.index_of_id.find(id);
     if (it == model.index_of_id.end())
       throw ModelError(file, "prestress.reference_xyz." + std::to_string(id),

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "solver/model/model.hpp"
+#include "solver/records/vocabulary.hpp"
 
 #include <Eigen/Core>
 
@@ -19,7 +20,7 @@ struct ResultSeries {
   std::string dir;           // the result directory as given
   std::string model_name;
   std::string case_label;
-  std::string controller;    // "none" or "fmpc"
+  Controller controller = Controller::None;
   ActuatorSet actuators;     // resolved against the model, one per input column
   std::vector<std::string> actuator_labels;
   std::vector<int> observed_ids;

@@ -26,18 +26,22 @@ std::string actuators_in_words(const std::vector<std::string>& labels) {
 
 std::string case_title(const CaseResult& c) {
   if (!c.controlled()) return "Uncontrolled";
-  std::string name = c.controller;
+  std::string name = controller_name(c.result.controller);
   for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  if (c.actuators.empty()) return name;
-  return name + ", actuator" + (c.actuators.size() == 1 ? "" : "s") + " at " + actuators_in_words(c.actuators);
+  const std::vector<std::string> actuators = c.actuators();
+  if (actuators.empty()) return name;
+  return name + ", actuator" + (actuators.size() == 1 ? "" : "s") + " at " + actuators_in_words(actuators);
 }
 
 std::string search_title(const OptimizeResult& o) {
-  std::string method = o.method == "afsa" ? "AFSA" : o.method == "exhaustive" ? "exhaustive search" : o.method;
+  const SearchMethod m = o.method();
+  std::string method = m == SearchMethod::Afsa         ? "AFSA"
+                       : m == SearchMethod::Exhaustive ? "exhaustive search"
+                                                       : search_method_name(m);
   std::string s = method + ", " + std::to_string(o.actuator_count) + " actuator" + (o.actuator_count == 1 ? "" : "s");
-  if (o.fish > 0) s += ", " + std::to_string(o.fish) + " fish";
-  if (o.generations > 0) s += (o.fish > 0 ? " \u00d7 " : ", ") + std::to_string(o.generations) + " generations";
-  if (!o.seed.is_null()) s += ", seed " + (o.seed.is_string() ? o.seed.get<std::string>() : o.seed.dump());
+  if (o.fish() > 0) s += ", " + std::to_string(o.fish()) + " fish";
+  if (o.generations() > 0) s += (o.fish() > 0 ? " \u00d7 " : ", ") + std::to_string(o.generations()) + " generations";
+  if (o.settings.seed) s += ", seed " + std::to_string(*o.settings.seed);
   return s;
 }
 

@@ -80,12 +80,12 @@ ChartSpec actuator_force_chart(const std::string& id, const CaseResult& r, const
   if (!r.history) return c;
   c.x = r.times();
   for (const ActuatorRecord& a : r.result.actuators) {
-    if (a.unit != "N") continue;  // rest-length inputs (m) have their own scale
+    if (!a.force()) continue;  // rest-length inputs (m) have their own scale
     c.series.push_back({"actuator at node " + a.label.substr(1), r.input(a.label), "line", ""});
   }
-  if (std::isfinite(r.saturation_N) && !c.x.empty()) {
-    c.series.push_back({"+saturation", std::vector<double>(c.x.size(), r.saturation_N), "dashed", "#b00"});
-    c.series.push_back({"-saturation", std::vector<double>(c.x.size(), -r.saturation_N), "dashed", "#b00"});
+  if (std::isfinite(r.saturation_N()) && !c.x.empty()) {
+    c.series.push_back({"+saturation", std::vector<double>(c.x.size(), r.saturation_N()), "dashed", "#b00"});
+    c.series.push_back({"-saturation", std::vector<double>(c.x.size(), -r.saturation_N()), "dashed", "#b00"});
   }
   return c;
 }
@@ -95,7 +95,7 @@ ChartSpec convergence_chart(const std::string& id, const OptimizeResult& o,
   ChartSpec c;
   c.id = id;
   c.title = search_title(o);
-  c.x_label = o.method == "afsa" ? "generation" : "step";
+  c.x_label = o.afsa() ? "generation" : "step";
   c.y_label = "best objective, eq. 40 (m)";
   c.x_integer = true;
   Series best{"best so far", {}, "step", ""};

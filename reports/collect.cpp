@@ -32,7 +32,7 @@ int StructureReport::fmpc_case(std::vector<std::string> actuators) const {
   std::sort(actuators.begin(), actuators.end());
   for (size_t i = 0; i < cases.size(); ++i) {
     if (!cases[i].controlled()) continue;
-    auto a = cases[i].actuators;
+    auto a = cases[i].actuators();
     std::sort(a.begin(), a.end());
     if (a == actuators) return static_cast<int>(i);
   }
@@ -43,8 +43,8 @@ int StructureReport::best_optimization(int count) const {
   int best = -1;
   for (size_t i = 0; i < optimizations.size(); ++i) {
     const auto& o = optimizations[i];
-    if (o.actuator_count != count || o.method == "exhaustive") continue;
-    if (best < 0 || o.best_objective < optimizations[best].best_objective) best = static_cast<int>(i);
+    if (o.actuator_count != count || o.method() == SearchMethod::Exhaustive) continue;
+    if (best < 0 || o.best_objective() < optimizations[best].best_objective()) best = static_cast<int>(i);
   }
   return best;
 }
@@ -81,12 +81,12 @@ namespace {
 std::vector<fs::path> run_folders(const fs::path& root) {
   std::vector<fs::path> out;
   auto consider = [&](const fs::path& p) {
-    if (fs::exists(p / "result.json") || fs::exists(p / "optimize.json")) out.push_back(p);
+    if (fs::exists(p / kResultFile) || fs::exists(p / kOptimizeFile)) out.push_back(p);
   };
   consider(root);
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     if (!it->is_directory()) continue;
-    if (it->path().filename() == "frames" || it->path().filename() == kPlantComparisonDir) {
+    if (it->path().filename() == kFramesDir || it->path().filename() == kPlantComparisonDir) {
       it.disable_recursion_pending();
       continue;
     }
@@ -130,14 +130,14 @@ struct Collector {
     if (fixed) add_animations(root, *fixed);
     for (const auto& dir : run_folders(root)) {
       std::vector<fs::path> bases{dir, study_dir};
-      if (fs::exists(dir / "result.json")) {
+      if (fs::exists(dir / kResultFile)) {
         CaseResult c = read_case(dir.string(), true);
         c.model = resolve_model(c.model, bases);
-        StructureReport& s = fixed ? *fixed : structure_for(group_key(c.model, c.model_name));
+        StructureReport& s = fixed ? *fixed : structure_for(group_key(c.model, c.model_name()));
         if (s.dir.empty()) s.dir = (dir.has_parent_path() ? dir.parent_path() : dir).string();
         s.cases.push_back(std::move(c));
       }
-      if (fs::exists(dir / "optimize.json")) {
+      if (fs::exists(dir / kOptimizeFile)) {
         OptimizeResult o = read_optimize(dir.string());
         o.model = resolve_model(o.model, bases);
         StructureReport& s = fixed ? *fixed : structure_for(group_key(o.model, o.model_name));
@@ -151,7 +151,7 @@ struct Collector {
   static void add_animations(const fs::path& root, StructureReport& s) {
     std::vector<fs::path> found;
     for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it)
-      if (it->is_regular_file() && it->path().filename() == kAnimationFile) found.push_back(it->path());
+      if (it->is_regular_file() && it->path().filename() == kAnimationFileName) found.push_back(it->path());
     std::sort(found.begin(), found.end());
     for (const auto& file : found) {
       const AnimationIndex a = read_animation_index(file.string());
@@ -171,7 +171,7 @@ struct Collector {
 
   void add_study(const fs::path& dir) {
     const StudyFile study = read_study_file(dir.string());
-    const std::string file = (dir / kStudyFile).string();
+    const std::string file = (dir / kStudyFileName).string();
     if (!study.title.empty()) in.title = study.title;
     in.metadata = study.metadata;
     for (size_t i = 0; i < study.structures.size(); ++i) {
@@ -196,17 +196,16 @@ struct Collector {
   }
 };
 
-nlohmann::json read_check(const fs::path& file) { return read_check_file(file.string()).raw; }
-
 // Runs in reading order: uncontrolled first, then by actuator count and set.
 void sort_cases(StructureReport& s) {
   std::stable_sort(s.cases.begin(), s.cases.end(), [](const CaseResult& a, const CaseResult& b) {
     if (a.controlled() != b.controlled()) return !a.controlled();
-    if (a.actuators.size() != b.actuators.size()) return a.actuators.size() < b.actuators.size();
-    return a.actuators < b.actuators;
+    if (a.result.actuators.size() != b.result.actuators.size()) return a.result.actuators.size() < b.result.actuators.size();
+    return a.actuators() < b.actuators();
   });
   std::stable_sort(s.optimizations.begin(), s.optimizations.end(), [](const OptimizeResult& a, const OptimizeResult& b) {
-    return std::tie(a.actuator_count, a.fish, a.generations) < std::tie(b.actuator_count, b.fish, b.generations);
+    return std::make_tuple(a.actuator_count, a.fish(), a.generations()) <
+           std::make_tuple(b.actuator_count, b.fish(), b.generations());
   });
   for (size_t k = 0; k < s.cases.size(); ++k)
     if (!s.primary_folder.empty() && fs::path(s.cases[k].dir).filename() == s.primary_folder)
@@ -218,7 +217,7 @@ void complete(StructureReport& s, const CheckProvider& check) {
   std::string model_path, model_name;
   if (!s.cases.empty()) {
     model_path = s.cases.front().model;
-    model_name = s.cases.front().model_name;
+    model_name = s.cases.front().model_name();
   } else if (!s.optimizations.empty()) {
     model_path = s.optimizations.front().model;
     model_name = s.optimizations.front().model_name;
@@ -230,13 +229,19 @@ void complete(StructureReport& s, const CheckProvider& check) {
   if (!s.dir.empty()) places.emplace_back(s.dir);
   for (const auto& c : s.cases) places.emplace_back(c.dir);
   for (const auto& p : places) {
-    if (s.check.is_null() && fs::exists(p / kCheckFile)) s.check = read_check(p / kCheckFile);
+    if (!s.check && fs::exists(p / kCheckFile)) s.check = read_check_file((p / kCheckFile).string());
     if (s.picture.empty() && fs::exists(p / kPictureFile)) s.picture = (p / kPictureFile).string();
   }
-  if (s.check.is_null() && check && s.model.loaded) s.check = check(model_path);
+  if (!s.check && check && s.model.loaded) {
+    try {
+      s.check = check(model_path);
+    } catch (const std::exception& e) {
+      s.check_error = std::string("checks not computed: ") + e.what();
+    }
+  }
   for (const auto& c : s.cases)
     if (!c.frames.empty())
-      s.animations.push_back({c.label, c.frames, {}, c.steps * c.time_step_s, {fs::path(c.dir).filename().string()}, 0.0});
+      s.animations.push_back({c.label(), c.frames, {}, c.span_s(), {fs::path(c.dir).filename().string()}, 0.0});
   int unc = s.uncontrolled_case();
   if (s.picture.empty()) {
     const auto& c = unc >= 0 ? s.cases[unc] : (s.cases.empty() ? CaseResult{} : s.cases.front());
@@ -246,7 +251,7 @@ void complete(StructureReport& s, const CheckProvider& check) {
   if (s.primary_case < 0) {  // the FMPC run with the lowest objective
     for (size_t k = 0; k < s.cases.size(); ++k) {
       if (!s.cases[k].controlled()) continue;
-      if (s.primary_case < 0 || s.cases[k].objective < s.cases[s.primary_case].objective)
+      if (s.primary_case < 0 || s.cases[k].objective() < s.cases[s.primary_case].objective())
         s.primary_case = static_cast<int>(k);
     }
   }
@@ -254,7 +259,7 @@ void complete(StructureReport& s, const CheckProvider& check) {
     int ref = unc >= 0 ? unc : s.primary_case;
     if (ref >= 0) {
       std::vector<std::pair<double, int>> by_max;
-      for (int id : s.cases[ref].observed_nodes) by_max.push_back({-s.cases[ref].max_abs(id), id});
+      for (int id : s.cases[ref].observed_nodes()) by_max.push_back({-s.cases[ref].max_abs(id), id});
       std::sort(by_max.begin(), by_max.end());
       for (size_t k = 0; k < by_max.size() && k < 4; ++k) s.plot_nodes.push_back(by_max[k].second);
       std::sort(s.plot_nodes.begin(), s.plot_nodes.end());
@@ -272,7 +277,7 @@ ReportInput collect_report(const std::vector<std::string>& dirs, const CheckProv
     size_t before = col.in.structures.size();
     size_t runs_before = 0;
     for (const auto& s : col.in.structures) runs_before += s.cases.size() + s.optimizations.size();
-    if (fs::exists(dir / kStudyFile)) col.add_study(dir);
+    if (fs::exists(dir / kStudyFileName)) col.add_study(dir);
     else col.add_runs(dir, dir, nullptr);
     size_t runs_after = 0;
     for (const auto& s : col.in.structures) runs_after += s.cases.size() + s.optimizations.size();

@@ -5,7 +5,9 @@
 #pragma once
 
 #include "reports/report_input.hpp"
+#include "solver/io/file_names.hpp"
 #include "solver/io/study_file.hpp"
+#include "solver/mechanics/check_report.hpp"
 
 #include <functional>
 #include <string>
@@ -18,15 +20,14 @@ namespace tensegrity::reports {
 //    "structures": [{"dir": "standard_beam", "paper_role": "standard_beam",
 //                    "primary_case": "fmpc_n28_n31_n32_n33", "plot_nodes": [10, 12]}]}
 // Paths in it are relative to the folder holding study.json.
-inline constexpr const char* kStudyFile = ::tensegrity::kStudyFileName;
-inline constexpr const char* kCheckFile = "check.json";     // per structure folder
-inline constexpr const char* kPictureFile = "model.png";    // per structure folder
-// animation.json: {"title": ..., "times_s": [...]} beside a frames/ folder.
-inline constexpr const char* kAnimationFile = ::tensegrity::kAnimationFileName;
+// Per structure folder: check.json (kCheckFile) and model.png (kPictureFile);
+// animation.json (kAnimationFileName) beside a frames/ folder
+// (solver/io/file_names.hpp).
 
-// Model file -> check results as JSON (null if it cannot be computed). The
-// CLI passes one that runs the solver's checks when a folder has no check.json.
-using CheckProvider = std::function<nlohmann::json(const std::string& model_path)>;
+// Model file -> its checks, computed when a folder has no check.json (the
+// CLI passes one that runs the solver's checks); an exception says why they
+// could not be computed.
+using CheckProvider = std::function<CheckReport(const std::string& model_path)>;
 
 // Each entry of `dirs` is a result folder, a folder of result folders
 // (searched recursively), or a study folder. Throws ModelError (names the

@@ -24,7 +24,7 @@ size_t argmax_row(const CsvTable& csv, const std::string& column) {
 int peak_node(const CaseResult& c) {
   double best = -1.0;
   int node = 0;
-  for (int id : c.observed_nodes)
+  for (int id : c.observed_nodes())
     if (c.max_abs(id) > best) {
       best = c.max_abs(id);
       node = id;
@@ -95,7 +95,7 @@ Headline headline(const StructureReport& s, const PaperTables& paper) {
     }
     const int k = s.best_optimization(4);
     h.rows.push_back({"AFSA optimum, eq. 40 objective (m), 4 actuators", best,
-                      k >= 0 ? s.optimizations[k].best_objective : kNaN, 4});
+                      k >= 0 ? s.optimizations[k].best_objective() : kNaN, 4});
   }
   return h;
 }

@@ -143,7 +143,7 @@ HtmlTable table5(const ReportInput& in, const PaperTables& paper) {
 std::vector<std::string> table8_actuators(const StructureReport& tower, bool* ours) {
   int k = tower.best_optimization(4);
   if (ours) *ours = k >= 0;
-  if (k >= 0) return tower.optimizations[k].best;
+  if (k >= 0) return tower.optimizations[k].best();
   return node_labels({4, 11, 12, 18});
 }
 
@@ -183,8 +183,8 @@ namespace {
 // Distinct evaluations of a search up to its convergence generation.
 long evaluations_to_convergence(const OptimizeResult& o) {
   for (const auto& p : o.history)
-    if (p.step == o.convergence_step) return p.evaluations;
-  return o.evaluations;
+    if (p.step == o.result.convergence_step) return p.evaluations;
+  return o.evaluations();
 }
 
 // "16" for one value, "16 (12-20)" as median (range) for several.
@@ -202,8 +202,8 @@ std::string median_range(std::vector<double> v, int decimals) {
 double certified_optimum(const StructureReport& s, int count) {
   for (const auto& o : s.optimizations) {
     if (o.actuator_count != count) continue;
-    if (std::isfinite(o.exhaustive_optimum)) return o.exhaustive_optimum;
-    if (o.method == "exhaustive") return o.best_objective;
+    if (std::isfinite(o.exhaustive_optimum())) return o.exhaustive_optimum();
+    if (o.method() == SearchMethod::Exhaustive) return o.best_objective();
   }
   return kNaN;
 }
@@ -233,7 +233,7 @@ HtmlTable table10(const ReportInput& in, const PaperTables& paper) {
     std::vector<const OptimizeResult*> runs;
     if (tower)
       for (const auto& run : tower->optimizations)
-        if (run.method == "afsa" && run.actuator_count == 4 && run.fish == fish && run.generations == gens)
+        if (run.afsa() && run.actuator_count == 4 && run.fish() == fish && run.generations() == gens)
           runs.push_back(&run);
     if (runs.empty()) ++missing;
     seeds = std::max(seeds, static_cast<int>(runs.size()));
@@ -243,13 +243,13 @@ HtmlTable table10(const ReportInput& in, const PaperTables& paper) {
     bool any_cached = false;
     std::set<std::string> placements;
     for (const OptimizeResult* o : runs) {
-      conv.push_back(static_cast<double>(o->convergence_step));
+      conv.push_back(static_cast<double>(o->result.convergence_step));
       evals.push_back(static_cast<double>(evaluations_to_convergence(*o)));
-      times.push_back(o->wall_time_s);
-      any_cached = any_cached || o->store_before > 0;
-      if (std::isnan(best) || o->best_objective < best) best = o->best_objective;
-      if (reaches(o->best_objective, optimum)) ++reached;
-      placements.insert(nodes_text(o->best));
+      times.push_back(o->result.wall_time_s);
+      any_cached = any_cached || o->store_before() > 0;
+      if (std::isnan(best) || o->best_objective() < best) best = o->best_objective();
+      if (reaches(o->best_objective(), optimum)) ++reached;
+      placements.insert(nodes_text(o->best()));
     }
     if (any_cached) ++cached;
     std::string sets;
@@ -332,8 +332,8 @@ HtmlTable table11(const ReportInput& in, const PaperTables& paper) {
     } else if (tower) {
       int o = tower->best_optimization(count);
       if (o >= 0) {
-        ours_set = nodes_text(tower->optimizations[o].best);
-        k = tower->fmpc_case(tower->optimizations[o].best);
+        ours_set = nodes_text(tower->optimizations[o].best());
+        k = tower->fmpc_case(tower->optimizations[o].best());
       }
     }
     if (k < 0) missing.insert(count);
@@ -384,7 +384,7 @@ ChartSpec control_rate_chart(const std::string& id, const ReportInput& in, const
       double o = kNaN;
       if (tower) {
         int k = tower->best_optimization(count);
-        int run = k >= 0 ? tower->fmpc_case(tower->optimizations[k].best) : -1;
+        int run = k >= 0 ? tower->fmpc_case(tower->optimizations[k].best()) : -1;
         o = control_rate_pct(max_of(tower, unc, node), max_of(tower, run, node));
       }
       ours.values.push_back(o);

@@ -13,7 +13,7 @@ namespace tensegrity::reports {
 const OptimizeResult* figure7_search(const StructureReport& tower) {
   const OptimizeResult* longest = nullptr;
   for (const auto& o : tower.optimizations) {
-    if (o.method != "afsa" || o.actuator_count != 4) continue;
+    if (!o.afsa() || o.actuator_count != 4) continue;
     if (std::filesystem::path(o.dir).filename() == "afsa_4_figure7") return &o;
     if (!longest || o.history.size() > longest->history.size()) longest = &o;
   }
@@ -87,7 +87,7 @@ ChartSpec figure8_chart(const std::string& id, const StructureReport& tower, con
   }
   chart.title = title;
   if (!cases.empty()) chart.y_label = "displacement of node " + std::to_string(node) + " in " +
-                                      direction_name(cases.front()->observed_direction) + " (m)";
+                                      direction_name(cases.front()->observed_direction()) + " (m)";
   return chart;
 }
 
@@ -103,7 +103,7 @@ std::vector<int> figure9_nodes(const PaperTables& paper) {
 ChartSpec displacement_force_chart(const std::string& id, const CaseResult& c, int node) {
   ChartSpec chart;
   chart.id = id;
-  const std::string axis = direction_name(c.observed_direction);
+  const std::string axis = direction_name(c.observed_direction());
   chart.title = "Node " + std::to_string(node) + ": displacement in " + axis + " against the actuator forces, " +
                 lower_first(case_title(c));
   chart.x_label = "displacement of node " + std::to_string(node) + " in " + axis + " (m)";
@@ -116,15 +116,15 @@ ChartSpec displacement_force_chart(const std::string& id, const CaseResult& c, i
   std::stable_sort(order.begin(), order.end(), [&u](size_t a, size_t b) { return u[a] < u[b]; });
   for (size_t i : order) chart.x.push_back(u[i]);
   for (const ActuatorRecord& a : c.result.actuators) {
-    if (a.unit != "N") continue;
+    if (!a.force()) continue;
     const std::vector<double> f = c.input(a.label);
     Series s{"actuator at node " + a.label.substr(1), {}, "scatter", ""};
     for (size_t i : order) s.values.push_back(i < f.size() ? f[i] : kNaN);
     chart.series.push_back(std::move(s));
   }
-  if (std::isfinite(c.saturation_N) && !chart.x.empty()) {
-    chart.series.push_back({"+saturation", std::vector<double>(chart.x.size(), c.saturation_N), "dashed", "#b00"});
-    chart.series.push_back({"-saturation", std::vector<double>(chart.x.size(), -c.saturation_N), "dashed", "#b00"});
+  if (std::isfinite(c.saturation_N()) && !chart.x.empty()) {
+    chart.series.push_back({"+saturation", std::vector<double>(chart.x.size(), c.saturation_N()), "dashed", "#b00"});
+    chart.series.push_back({"-saturation", std::vector<double>(chart.x.size(), -c.saturation_N()), "dashed", "#b00"});
   }
   return chart;
 }
@@ -157,7 +157,7 @@ std::string figure9_caption(const CaseResult& c, int node) {
   double lo = INFINITY, hi = 0.0;
   int count = 0;
   for (const ActuatorRecord& a : c.result.actuators) {
-    if (a.unit != "N") continue;
+    if (!a.force()) continue;
     lo = std::min(lo, a.peak);
     hi = std::max(hi, a.peak);
     ++count;
@@ -167,9 +167,10 @@ std::string figure9_caption(const CaseResult& c, int node) {
   if (count == 0) return s + "The case has no nodal-force actuator.";
   s += "Peak actuator forces " + fixed(lo, 0) + " to " + fixed(hi, 0) + " N";
   if (count > 1 && lo > 0.0) s += " (largest / smallest " + fixed(hi / lo, 2) + ")";
-  if (std::isfinite(c.saturation_N))
-    s += hi <= c.saturation_N * (1.0 + 1e-12) ? "; all within the saturation limit of " + fixed(c.saturation_N, 0) + " N"
-                                               : "; above the saturation limit of " + fixed(c.saturation_N, 0) + " N";
+  const double limit = c.saturation_N();
+  if (std::isfinite(limit))
+    s += hi <= limit * (1.0 + 1e-12) ? "; all within the saturation limit of " + fixed(limit, 0) + " N"
+                                     : "; above the saturation limit of " + fixed(limit, 0) + " N";
   else
     s += "; no saturation limit set";
   return s + ".";

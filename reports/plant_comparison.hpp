@@ -21,7 +21,7 @@ struct PlantComparison {
   std::vector<CaseResult> cases;  // one per file.runs (with history); empty dir when the run failed
 
   // The run of `role` on `plant`, null when absent or failed.
-  const CaseResult* find(const std::string& plant, const std::string& role) const;
+  const CaseResult* find(PlantKind plant, const std::string& role) const;
 };
 
 // Reads DIR/comparison.json and the runs it names.

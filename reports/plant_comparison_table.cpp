@@ -18,16 +18,10 @@ std::string role_text(const std::string& role) {
   return role;
 }
 
-double extra_number(const CaseResult& c, const char* block, const char* key) {
-  const auto& x = c.result.extra;
-  if (!x.contains(block) || !x[block].is_object() || !x[block].contains(key) || !x[block][key].is_number()) return kNaN;
-  return x[block][key].get<double>();
-}
-
-Cell verdict_cell(const CaseResult& c, const std::string& check) {
-  const std::string v = validity_verdict(c, check);
-  if (v.empty()) return td("-");
-  return td(v + ": " + validity_figure(c, check), v == "warn" ? "warn" : "pass");
+Cell verdict_cell(const CaseResult& c, ValidityCheck check) {
+  const auto v = validity_verdict(c, check);
+  if (!v) return td("-");
+  return td(std::string(verdict_name(*v)) + ": " + validity_figure(c, check), *v == Verdict::Warn ? "warn" : "pass");
 }
 
 }  // namespace
@@ -49,7 +43,7 @@ HtmlTable plant_comparison_table(const StructureReport& s, const PaperTables& pa
   const PlantComparison& pc = *s.plant_comparison;
   for (size_t k = 0; k < pc.file.runs.size(); ++k) {
     const PlantRun& run = pc.file.runs[k];
-    std::vector<Cell> row{td(run.role == "uncontrolled" ? "uncontrolled" : role_text(run.role)), td(run.plant),
+    std::vector<Cell> row{td(run.role == "uncontrolled" ? "uncontrolled" : role_text(run.role)), td(plant_kind_name(run.plant)),
                           td(run.actuators.empty() ? "none" : actuators_in_words(run.actuators))};
     if (!run.ok || pc.cases[k].dir.empty()) {
       row.push_back(td("failed: " + run.reason, "warn"));
@@ -63,10 +57,11 @@ HtmlTable plant_comparison_table(const StructureReport& s, const PaperTables& pa
     row.push_back(td(fixed(r.peak_pct, 2), "num"));
     row.push_back(td(fixed(r.steady_pct, 2), "num"));
     row.push_back(td(fixed(r.rms_pct, 2), "num"));
-    row.push_back(td(fixed(c.objective, 4), "num"));
-    row.push_back(td(fixed(extra_number(c, "uncontrolled", "objective"), 4), "num"));
-    row.push_back(td(fixed(extra_number(c, "linear_model", "objective"), 4), "num"));
-    row.push_back(td(fixed(extra_number(c, "nonlinear", "newton_iterations_per_step"), 2), "num"));
+    const SimulationResult& res = c.result;
+    row.push_back(td(fixed(res.objective, 4), "num"));
+    row.push_back(td(fixed(res.uncontrolled_objective.value_or(kNaN), 4), "num"));
+    row.push_back(td(fixed(res.nonlinear ? res.nonlinear->linear_model_objective : kNaN, 4), "num"));
+    row.push_back(td(fixed(res.nonlinear ? res.nonlinear->newton_iterations_per_step : kNaN, 2), "num"));
     for (const auto& check : validity_checks()) row.push_back(verdict_cell(c, check));
     t.body.push_back(std::move(row));
   }
@@ -79,12 +74,10 @@ HtmlTable plant_comparison_table(const StructureReport& s, const PaperTables& pa
 
 std::string settle_summary(const PlantComparison& c) {
   if (!c.file.ok) return "The comparison could not run: " + c.file.reason;
-  const auto& st = c.file.settle;
-  if (!st.is_object()) return "Prestress: " + c.file.prestress + ".";
-  std::string s = "Prestress " + st.value("mode", c.file.prestress) + ": " + st.value("summary", std::string());
-  if (st.contains("max_force_change_N"))
-    s += "; largest member force change from the model's prestress " + fixed(st.value("max_force_change_N", kNaN), 0) + " N";
-  return s + ".";
+  if (!c.file.settle) return std::string("Prestress: ") + prestress_mode_name(c.file.prestress) + ".";
+  const PrestressRecord& st = *c.file.settle;
+  return std::string("Prestress ") + prestress_mode_name(st.mode) + ": " + st.summary +
+         "; largest member force change from the model's prestress " + fixed(st.max_force_change_N, 0) + " N.";
 }
 
 }  // namespace tensegrity::reports

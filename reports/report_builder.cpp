@@ -258,7 +258,7 @@ class Page {
     const CaseResult& basis = ref ? *ref : c;
     double best = -1.0;
     int node = 0;
-    for (int id : basis.observed_nodes)
+    for (int id : basis.observed_nodes())
       if (basis.max_abs(id) > best) {
         best = basis.max_abs(id);
         node = id;
@@ -324,8 +324,8 @@ class Page {
       if (st.plant_comparison)
         for (const auto& c : st.plant_comparison->cases)
           if (!c.dir.empty()) nonlinear.push_back(&c);
-      const double residual = st.check.is_object() ? st.check.value("equilibrium_residual_relative", kNaN) : kNaN;
-      const double tolerance = st.check.is_object() ? st.check.value("equilibrium_tolerance_relative", kNaN) : kNaN;
+      const double residual = st.check ? st.check->equilibrium.residual_relative : kNaN;
+      const double tolerance = st.check ? st.check->tolerance : kNaN;
       auto row = [&](const std::string& what, const std::vector<const CaseResult*>& rs, bool with_residual) {
         std::vector<Cell> r{td(st.title), td(what),
                             with_residual && std::isfinite(residual)
@@ -410,49 +410,40 @@ class Page {
 
   std::string check_part(const StructureReport& st, const std::string& base) {
     std::string s = section_open(base + "-check", "Checks", 2);
-    const auto& c = st.check;
-    if (c.is_null()) return s + "<p>No check results (no check.json beside the runs).</p></section>\n";
-    if (c.contains("error")) return s + "<p class=\"warn\">" + json_html(c["error"]) + "</p></section>\n";
-    if (c.value("format", "") == "tensegrity-check") {  // docs/check-output.md
-      HtmlTable t;
-      t.id = base + "-check-table";
-      t.head.push_back({th("Check"), th("Result")});
-      auto row = [&](const std::string& k, const std::string& v, const std::string& cls = "") {
-        t.body.push_back({td(k), td(v, cls)});
-      };
-      row("equilibrium residual of the given prestress, max over free nodes (N)",
-          number_text(c.value("equilibrium_residual_max_N", kNaN)) + " at node " +
-              std::to_string(c.value("equilibrium_residual_max_node", 0)), "num");
-      row("residual / largest member force", number_text(c.value("equilibrium_residual_relative", kNaN)), "num");
-      const auto offenders = c.value("sign_offenders", nlohmann::json::array());
-      row("member force signs (cables pull, struts push)",
-          c.value("signs_ok", false) ? "all correct" : std::to_string(offenders.size()) + " wrong");
-      const auto k = c.value("stiffness", nlohmann::json::object());
-      row("stability (tangent stiffness K)",
-          c.value("stable", false) ? "stable: K positive definite"
-                                   : "not stable: " + std::to_string(k.value("nonpositive_eigenvalue_count", 0)) +
-                                         " non-positive eigenvalue(s) of K");
-      row("smallest eigenvalue of K (N/m)", number_text(k.value("min_eigenvalue_N_per_m", kNaN)), "num");
-      const auto em = c.value("equilibrium_matrix", nlohmann::json::object());
-      if (!em.empty())
-        row("self-stress states s / mechanisms m (rigid-body)",
-            std::to_string(em.value("self_stress_count", 0)) + " / " + std::to_string(em.value("mechanism_count", 0)) +
-                " (" + std::to_string(em.value("rigid_body_mode_count", 0)) + ")");
-      const auto cp = c.value("corrected_prestress", nlohmann::json::object());
-      if (!cp.empty())
-        row("closest self-equilibrated prestress", cp.value("status", std::string("-")) +
-                                                        (cp.contains("relative_change")
-                                                             ? ", relative change " + number_text(cp.value("relative_change", kNaN))
-                                                             : std::string()));
-      std::string f;
-      for (const auto& v : c.value("frequencies_hz", nlohmann::json::array()))
-        if (v.is_number()) append_item(f, ", ", number_text(v.get<double>()));
-      row("lowest natural frequencies (Hz)", f.empty() ? "-" : f, "num");
-      s += t.to_html();
-      if (cp.contains("message")) s += "<p class=\"note\">" + escape_html(cp.value("message", "")) + "</p>";
-      return s + "</section>\n";
-    }
-    return s + json_html(c) + "</section>\n";  // another tool's check output, shown as it is
+    if (!st.check_error.empty()) return s + "<p class=\"warn\">" + escape_html(st.check_error) + "</p></section>\n";
+    if (!st.check) return s + "<p>No check results (no check.json beside the runs).</p></section>\n";
+    const CheckReport& c = *st.check;  // docs/check-output.md
+    HtmlTable t;
+    t.id = base + "-check-table";
+    t.head.push_back({th("Check"), th("Result")});
+    auto row = [&](const std::string& k, const std::string& v, const std::string& cls = "") {
+      t.body.push_back({td(k), td(v, cls)});
+    };
+    row("equilibrium residual of the given prestress, max over free nodes (N)",
+        number_text(c.equilibrium.residual_max_N) + " at node " + std::to_string(c.equilibrium.residual_max_node_id),
+        "num");
+    row("residual / largest member force", number_text(c.equilibrium.residual_relative), "num");
+    row("member force signs (cables pull, struts push)",
+        c.signs_ok ? "all correct" : std::to_string(c.sign_offenders.size()) + " wrong");
+    row("stability (tangent stiffness K)",
+        c.stable() ? "stable: K positive definite"
+                   : "not stable: " + std::to_string(c.stiffness.nonpositive_eigenvalue_count) +
+                         " non-positive eigenvalue(s) of K");
+    row("smallest eigenvalue of K (N/m)", number_text(c.stiffness.min_eigenvalue_N_per_m), "num");
+    const SubspaceCounts& em = c.equilibrium_matrix;
+    row("self-stress states s / mechanisms m (rigid-body)",
+        std::to_string(em.self_stress_count) + " / " + std::to_string(em.mechanism_count) + " (" +
+            std::to_string(em.rigid_body_mode_count) + ")");
+    if (c.corrected)
+      row("closest self-equilibrated prestress",
+          std::string(to_string(c.corrected->status)) +
+              (c.corrected->found() ? ", relative change " + number_text(c.corrected->relative_change) : std::string()));
+    std::string f;
+    for (double v : c.frequencies_hz) append_item(f, ", ", number_text(v));
+    row("lowest natural frequencies (Hz)", f.empty() ? "-" : f, "num");
+    s += t.to_html();
+    if (c.corrected) s += "<p class=\"note\">" + escape_html(c.corrected->message) + "</p>";
+    return s + "</section>\n";
   }
 
   std::string cases_part(const StructureReport& st, const std::string& base) {
@@ -471,14 +462,17 @@ class Page {
       const auto& c = st.cases[k];
       double m = u ? c.max_abs(node) : peak(c, nullptr).first;
       const ControlRates rates = u && c.controlled() ? case_rates(*u, c, node, st.model.load_hz) : ControlRates{};
-      std::string sat = std::isfinite(c.saturation_N) ? number_text(c.saturation_N) + " (" + c.saturation_mode + ")" : "none";
-      t.body.push_back({td(case_title(c) + (static_cast<int>(k) == st.primary_case ? " *" : "")), td(c.controller),
-                        td(nodes_text(c.actuators)), td(sat), td(fixed(c.objective, 4), "num"), td(fixed(m, 3), "num"),
+      std::string sat = std::isfinite(c.saturation_N())
+                            ? number_text(c.saturation_N()) + " (" + saturation_mode_name(c.result.saturation_mode) + ")"
+                            : "none";
+      t.body.push_back({td(case_title(c) + (static_cast<int>(k) == st.primary_case ? " *" : "")),
+                        td(controller_name(c.result.controller)), td(nodes_text(c.actuators())), td(sat),
+                        td(fixed(c.objective(), 4), "num"), td(fixed(m, 3), "num"),
                         td(c.controlled() ? fixed(control_rate_pct(umax, m), 2) : "-", "num"),
                         td(c.controlled() ? fixed(rates.steady_pct, 2) : "-", "num"),
                         td(c.controlled() ? fixed(rates.rms_pct, 2) : "-", "num"),
-                        td(fixed(c.peak_actuator_force_N, 0), "num"), td(fixed(c.rms_actuator_force_N, 0), "num"),
-                        td(fixed(c.wall_time_s, 3), "num")});
+                        td(fixed(c.result.peak_force_N(), 0), "num"), td(fixed(c.result.rms_force_N(), 0), "num"),
+                        td(fixed(c.result.wall_time_s, 3), "num")});
     }
     t.notes.push_back("* the FMPC case the plots below show. Control rates of the node named: peak = max |u| over the "
                       "run (the paper's), steady = max |u| over the last " + std::to_string(kSteadyLoadPeriods) +
@@ -522,7 +516,7 @@ class Page {
     if (st.primary_case >= 0) {
       ChartSpec f = actuator_force_chart(next_id("chart"), st.cases[st.primary_case], sync);
       if (!f.series.empty())
-        s += chart(f, std::isfinite(st.cases[st.primary_case].saturation_N)
+        s += chart(f, std::isfinite(st.cases[st.primary_case].saturation_N())
                           ? "Actuator forces along the actuator direction; dashed: the saturation limit."
                           : "Actuator forces along the actuator direction (no saturation limit set).");
     }
@@ -536,9 +530,9 @@ class Page {
           ls.push_back(case_title(st.cases[unc]));
         }
         for (const auto& c : st.cases)
-          if (c.controlled() && c.actuators.size() == count) {
+          if (c.controlled() && c.result.actuators.size() == count) {
             cs.push_back(&c);
-            ls.push_back(actuators_in_words(c.actuators));
+            ls.push_back(actuators_in_words(c.actuators()));
           }
         if (cs.size() < 2) continue;
         ChartSpec c = displacement_chart(next_id("chart"), 33, cs, ls, sync);
@@ -560,19 +554,19 @@ class Page {
                       th("Objective (m)"), th("Exhaustive optimum (m)"), th("Convergence generation"), th("Evaluations"),
                       th("Wall time (s)")});
     for (const auto& o : st.optimizations)
-      t.body.push_back({td(o.method == "afsa" ? "AFSA" : o.method), td(std::to_string(o.actuator_count), "num"),
-                        td(o.fish ? std::to_string(o.fish) : "-", "num"),
-                        td(o.generations ? std::to_string(o.generations) : "-", "num"),
-                        td(o.seed.is_null() ? "-" : o.seed.dump()), td(nodes_text(o.best)),
-                        td(fixed(o.best_objective, 4), "num"), td(fixed(exhaustive_for(st, o), 4), "num"),
-                        td(std::to_string(o.convergence_step), "num"), td(std::to_string(o.evaluations), "num"),
-                        td(fixed(o.wall_time_s, 2), "num")});
+      t.body.push_back({td(o.afsa() ? "AFSA" : search_method_name(o.method())),
+                        td(std::to_string(o.actuator_count), "num"), td(o.fish() ? std::to_string(o.fish()) : "-", "num"),
+                        td(o.generations() ? std::to_string(o.generations()) : "-", "num"),
+                        td(o.settings.seed ? std::to_string(*o.settings.seed) : "-"), td(nodes_text(o.best())),
+                        td(fixed(o.best_objective(), 4), "num"), td(fixed(exhaustive_for(st, o), 4), "num"),
+                        td(std::to_string(o.result.convergence_step), "num"), td(std::to_string(o.evaluations()), "num"),
+                        td(fixed(o.result.wall_time_s, 2), "num")});
     s += t.to_html();
     s += "<div class=\"chart-grid\">";
     for (const auto& o : st.optimizations) {
-      if (o.history.empty() || o.method == "exhaustive") continue;
+      if (o.history.empty() || o.method() == SearchMethod::Exhaustive) continue;
       ChartSpec c = convergence_chart(next_id("chart"), o, exhaustive_for(st, o));
-      const bool figure7 = o.method == "afsa" && o.actuator_count == 4 && o.fish == 180 && o.generations == 150;
+      const bool figure7 = o.afsa() && o.actuator_count == 4 && o.fish() == 180 && o.generations() == 150;
       s += chart(c, std::string(figure7 ? "Counterpart of the paper's Figure 7 (N = 180 fish, MaxGen = 150). " : "") +
                         "Best eq. 40 objective found by generation; dashed: the optimum over every placement, when "
                         "enumerated.");
@@ -616,11 +610,11 @@ class Page {
   // another search of the same structure and count that enumerated every
   // placement (same model, same eq. 40 objective).
   static double exhaustive_for(const StructureReport& st, const OptimizeResult& o) {
-    if (std::isfinite(o.exhaustive_optimum)) return o.exhaustive_optimum;
+    if (std::isfinite(o.exhaustive_optimum())) return o.exhaustive_optimum();
     for (const auto& e : st.optimizations) {
       if (e.actuator_count != o.actuator_count) continue;
-      if (std::isfinite(e.exhaustive_optimum)) return e.exhaustive_optimum;
-      if (e.method == "exhaustive") return e.best_objective;
+      if (std::isfinite(e.exhaustive_optimum())) return e.exhaustive_optimum();
+      if (e.method() == SearchMethod::Exhaustive) return e.best_objective();
     }
     return kNaN;
   }

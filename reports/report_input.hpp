@@ -6,6 +6,7 @@
 #include "reports/optimize_reader.hpp"
 #include "reports/plant_comparison.hpp"
 #include "reports/result_reader.hpp"
+#include "solver/mechanics/check_report.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -39,7 +40,8 @@ struct StructureReport {
   std::string paper_role;   // one of kRole*, or empty
   std::string dir;          // folder holding this structure's runs (may be empty)
   ModelSummary model;
-  nlohmann::json check;     // check results (null: not available)
+  std::optional<CheckReport> check;  // check results (absent: not available)
+  std::string check_error;  // why they could not be computed (when absent)
   std::string picture;      // PNG of the model (may be empty)
   std::vector<CaseResult> cases;
   std::vector<OptimizeResult> optimizations;

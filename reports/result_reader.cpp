@@ -18,9 +18,9 @@ std::vector<std::string> find_frames(const std::string& dir) {
   return out;
 }
 
-double CaseResult::max_abs(int node) const {
-  auto it = nodes.find(node);
-  return it == nodes.end() ? kNaN : it->second.max_abs_m;
+double CaseResult::control_rate(int node) const {
+  auto it = result.nodes.find(node);
+  return it == result.nodes.end() || !it->second.control_rate ? kNaN : *it->second.control_rate;
 }
 
 std::vector<double> CaseResult::times() const {
@@ -32,7 +32,7 @@ std::vector<double> CaseResult::node_displacement(int node) const {
   if (!history) return {};
   const int c = history->node_column(node);
   if (c < 0) return {};
-  const Eigen::VectorXd u = history->along(c, observed_direction);
+  const Eigen::VectorXd u = history->along(c, result.observed_direction);
   return std::vector<double>(u.data(), u.data() + u.size());
 }
 
@@ -50,38 +50,13 @@ CaseResult read_case(const std::string& dir, bool with_history) {
   CaseResult c;
   c.dir = dir;
   if (with_history) {
-    SimulationFiles f = read_simulation(dir);
+    SimulationRecord f = read_simulation(dir);
     c.result = std::move(f.result);
     c.history = std::move(f.history);
   } else {
     c.result = read_simulation_result(dir);
   }
-  const SimulationResult& r = c.result;
-  c.model = r.model;
-  c.model_name = r.model_name;
-  c.label = r.case_label;
-  c.controller = r.controller;
-  c.saturation_mode = r.saturation_mode;
-  c.saturation_N = r.saturation_N ? *r.saturation_N : kNaN;
-  c.actuators = r.actuator_labels();
-  c.observed_nodes = r.observed_nodes;
-  c.observed_direction = r.observed_direction;
-  c.time_step_s = r.time_step_s;
-  c.steps = r.steps;
-  for (const auto& [id, n] : r.nodes)
-    c.nodes[id] = NodeStats{n.max_abs_m, n.mean_abs_m, n.control_rate ? *n.control_rate : kNaN};
-  c.objective = r.objective;
-  double peak = kNaN, sum2 = 0.0;
-  int forces = 0;
-  for (const auto& a : r.actuators) {
-    if (a.unit != "N") continue;
-    peak = std::isnan(peak) ? a.peak : std::max(peak, a.peak);
-    sum2 += a.rms * a.rms;
-    ++forces;
-  }
-  c.peak_actuator_force_N = peak;
-  c.rms_actuator_force_N = forces ? std::sqrt(sum2 / forces) : kNaN;
-  c.wall_time_s = r.wall_time_s;
+  c.model = c.result.model;
   c.frames = find_frames(dir);
   return c;
 }

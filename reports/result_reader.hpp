@@ -19,36 +19,27 @@ namespace tensegrity::reports {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct NodeStats {
-  double max_abs_m = kNaN;
-  double mean_abs_m = kNaN;
-  double control_rate = kNaN;  // fraction, only when the run had a baseline
-};
-
+// A run as the report uses it: its record (result.json and, when read,
+// history.csv, as solver/io reads them) and where it lies, with views of
+// what the tables and charts ask of it.
 struct CaseResult {
   std::string dir;
-  std::string label;        // result.json "case"
-  std::string model;        // model path as the run was given it
-  std::string model_name;
-  std::string controller;   // "none" or "fmpc"
-  std::string saturation_mode;
-  double saturation_N = kNaN;  // NaN: unlimited
-  std::vector<std::string> actuators;  // labels ("n28", "m5", "c2")
-  std::vector<int> observed_nodes;
-  Eigen::Vector3d observed_direction = Eigen::Vector3d::UnitZ();
-  double time_step_s = kNaN;
-  int steps = 0;
-  std::map<int, NodeStats> nodes;
-  double objective = kNaN;
-  double peak_actuator_force_N = kNaN;  // over the nodal-force actuators
-  double rms_actuator_force_N = kNaN;
-  double wall_time_s = kNaN;
+  std::string model;        // the model file, resolved against the result's folder
+  SimulationResult result;  // result.json as read
   std::optional<TimeHistory> history;
   std::vector<std::string> frames;  // PNG files in <dir>/frames, in order
-  SimulationResult result;          // result.json as read
 
-  double max_abs(int node) const;   // NaN when the node is not in the result
-  bool controlled() const { return controller != "none"; }
+  const std::string& label() const { return result.case_label; }
+  const std::string& model_name() const { return result.model_name; }
+  bool controlled() const { return result.controlled(); }
+  std::vector<std::string> actuators() const { return result.actuator_labels(); }
+  const std::vector<int>& observed_nodes() const { return result.observed_nodes; }
+  const Eigen::Vector3d& observed_direction() const { return result.observed_direction; }
+  double objective() const { return result.objective; }
+  double saturation_N() const { return result.saturation_N ? *result.saturation_N : kNaN; }
+  double span_s() const { return result.steps * result.time_step_s; }
+  double max_abs(int node) const { return result.max_abs(node); }
+  double control_rate(int node) const;  // NaN without a baseline or node
   // From the history (empty without one): time, a node's displacement along
   // the observed direction, an actuator's input.
   std::vector<double> times() const;

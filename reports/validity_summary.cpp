@@ -2,61 +2,59 @@
 
 #include "reports/html.hpp"
 
+#include <algorithm>
+
 namespace tensegrity::reports {
 
-const std::vector<std::string>& validity_checks() {
-  static const std::vector<std::string> k{"sign_changes", "peak_displacement", "peak_strain", "linear_vs_nonlinear"};
+const std::vector<ValidityCheck>& validity_checks() {
+  static const std::vector<ValidityCheck> k{ValidityCheck::SignChanges, ValidityCheck::PeakDisplacement,
+                                            ValidityCheck::PeakStrain, ValidityCheck::LinearVsNonlinear};
   return k;
 }
 
-std::string validity_check_title(const std::string& check) {
-  if (check == "sign_changes") return "cable slack / strut tension";
-  if (check == "peak_displacement") return "peak displacement / size";
-  if (check == "peak_strain") return "peak member strain";
-  if (check == "linear_vs_nonlinear") return "nonlinear vs linear response";
-  return check;
-}
-
-namespace {
-const nlohmann::json* check_block(const CaseResult& c, const std::string& check) {
-  const auto& x = c.result.extra;
-  if (!x.contains("validity") || !x["validity"].is_object()) return nullptr;
-  const auto& v = x["validity"];
-  if (!v.contains(check) || !v[check].is_object()) return nullptr;
-  return &v[check];
-}
-double num(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
-}
-}  // namespace
-
-std::string validity_verdict(const CaseResult& c, const std::string& check) {
-  const nlohmann::json* b = check_block(c, check);
-  if (!b || !b->contains("verdict") || !(*b)["verdict"].is_string()) return "";
-  return (*b)["verdict"].get<std::string>();
-}
-
-std::string validity_figure(const CaseResult& c, const std::string& check) {
-  const nlohmann::json* b = check_block(c, check);
-  if (!b) return "-";
-  if (check == "sign_changes") {
-    const auto members = b->value("members", nlohmann::json::array());
-    if (members.empty()) return "none";
-    double first = kNaN;
-    for (const auto& m : members)
-      if (m.contains("first_time_s") && m["first_time_s"].is_number())
-        first = std::isnan(first) ? m["first_time_s"].get<double>() : std::min(first, m["first_time_s"].get<double>());
-    return std::to_string(members.size()) + " member" + (members.size() == 1 ? "" : "s") + ", first at " +
-           fixed(first, 2) + " s";
+std::string validity_check_title(ValidityCheck check) {
+  switch (check) {
+    case ValidityCheck::SignChanges: return "cable slack / strut tension";
+    case ValidityCheck::PeakDisplacement: return "peak displacement / size";
+    case ValidityCheck::PeakStrain: return "peak member strain";
+    case ValidityCheck::LinearVsNonlinear: return "nonlinear vs linear response";
   }
-  if (check == "peak_displacement")
-    return fixed(100.0 * num(*b, "ratio"), 1) + " % of the size (warn above " + fixed(100.0 * num(*b, "warn_above"), 1) +
-           " %)";
-  if (check == "peak_strain")
-    return fixed(1e3 * num(*b, "strain"), 3) + " \u2030 (warn above " + fixed(1e3 * num(*b, "warn_above"), 1) + " \u2030)";
-  if (check == "linear_vs_nonlinear")
-    return fixed(100.0 * num(*b, "relative_difference"), 1) + " % of the linear peak (warn above " +
-           fixed(100.0 * num(*b, "warn_above"), 0) + " %)";
+  return "";
+}
+
+std::optional<Verdict> validity_verdict(const CaseResult& c, ValidityCheck check) {
+  if (!c.result.validity) return std::nullopt;
+  const Validity& v = *c.result.validity;
+  switch (check) {
+    case ValidityCheck::SignChanges: return v.sign_verdict;
+    case ValidityCheck::PeakDisplacement: return v.displacement_verdict;
+    case ValidityCheck::PeakStrain: return v.strain_verdict;
+    case ValidityCheck::LinearVsNonlinear:
+      return v.has_linear_difference ? std::optional<Verdict>(v.linear_difference_verdict) : std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::string validity_figure(const CaseResult& c, ValidityCheck check) {
+  if (!validity_verdict(c, check)) return "-";
+  const Validity& v = *c.result.validity;
+  switch (check) {
+    case ValidityCheck::SignChanges: {
+      if (v.sign_changes.empty()) return "none";
+      double first = v.sign_changes.front().first_time_s;
+      for (const auto& s : v.sign_changes) first = std::min(first, s.first_time_s);
+      const size_t n = v.sign_changes.size();
+      return std::to_string(n) + " member" + (n == 1 ? "" : "s") + ", first at " + fixed(first, 2) + " s";
+    }
+    case ValidityCheck::PeakDisplacement:
+      return fixed(100.0 * v.displacement_ratio, 1) + " % of the size (warn above " +
+             fixed(100.0 * v.thresholds.displacement_ratio, 1) + " %)";
+    case ValidityCheck::PeakStrain:
+      return fixed(1e3 * v.peak_strain, 3) + " \u2030 (warn above " + fixed(1e3 * v.thresholds.strain, 1) + " \u2030)";
+    case ValidityCheck::LinearVsNonlinear:
+      return fixed(100.0 * v.linear_difference, 1) + " % of the linear peak (warn above " +
+             fixed(100.0 * v.thresholds.linear_difference, 0) + " %)";
+  }
   return "-";
 }
 
@@ -65,13 +63,13 @@ std::string VerdictCount::text() const {
   return std::to_string(pass) + " pass, " + std::to_string(warn) + " warn";
 }
 
-VerdictCount count_verdicts(const std::vector<const CaseResult*>& runs, const std::string& check) {
+VerdictCount count_verdicts(const std::vector<const CaseResult*>& runs, ValidityCheck check) {
   VerdictCount n;
   for (const CaseResult* c : runs) {
     if (!c) continue;
-    const std::string v = validity_verdict(*c, check);
-    if (v == "pass") ++n.pass;
-    else if (v == "warn") ++n.warn;
+    const auto v = validity_verdict(*c, check);
+    if (v == Verdict::Pass) ++n.pass;
+    else if (v == Verdict::Warn) ++n.warn;
   }
   return n;
 }

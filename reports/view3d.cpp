@@ -49,11 +49,11 @@ FrameRate structure_frame_rate(const Model& model, const std::vector<const CaseR
   for (const CaseResult* c : cases) {
     if (!c || !c->history || c->history->rows() == 0) continue;
     std::vector<std::vector<double>> observed;
-    for (int id : c->observed_nodes) observed.push_back(c->node_displacement(id));
+    for (int id : c->observed_nodes()) observed.push_back(c->node_displacement(id));
     std::vector<const std::vector<double>*> series;
     for (const auto& o : observed) series.push_back(o.empty() ? nullptr : &o);
     visible = std::max(visible, visible_motion_hz(c->times(), series));
-    if (std::isfinite(c->time_step_s) && c->time_step_s > 0) dt = c->time_step_s;
+    if (std::isfinite(c->result.time_step_s) && c->result.time_step_s > 0) dt = c->result.time_step_s;
   }
   return frame_rate_for(load_hz, visible, dt);
 }
@@ -155,7 +155,7 @@ nlohmann::json run_json(const Model& model, const View3dCase& vc, double fps, Ru
   // Nodal-force actuators by node index, rest-length ones by element index.
   j["actuators"] = nlohmann::json::array();
   j["actuated_elements"] = nlohmann::json::array();
-  for (const auto& label : c.actuators) {
+  for (const auto& label : c.actuators()) {
     try {
       const Actuator a = parse_actuator(model, label, model.control.actuator_direction, c.dir + "/result.json", "actuators");
       (a.kind == ActuatorKind::NodalForce ? j["actuators"] : j["actuated_elements"]).push_back(a.target);

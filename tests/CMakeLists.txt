@@ -42,6 +42,8 @@ tensegrity_test_suite(generate_tests generate tensegrity_solver Boost::headers)
 # ParaView export, read back with VTK's reader (python3-vtk9; skipped without it).
 tensegrity_test_suite(export_tests export tensegrity_solver)
 tensegrity_test_suite(hardening_tests hardening tensegrity_solver)
+# The file formats: each record written and read back field by field.
+tensegrity_test_suite(io_tests io tensegrity_solver)
 
 # The model schema against the loader (python3-jsonschema; skipped without it).
 add_test(NAME ModelSchema.AgreesWithTheLoaderOnBothVersions

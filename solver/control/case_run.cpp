@@ -7,15 +7,6 @@
 
 namespace tensegrity {
 
-const char* plant_kind_name(PlantKind kind) { return kind == PlantKind::Nonlinear ? "nonlinear" : "linear"; }
-
-bool parse_plant_kind(const std::string& text, PlantKind& out) {
-  if (text == "linear") out = PlantKind::Linear;
-  else if (text == "nonlinear") out = PlantKind::Nonlinear;
-  else return false;
-  return true;
-}
-
 namespace {
 
 void require_finite(const RunResult& r, const std::string& what, const ControlProblem& p) {

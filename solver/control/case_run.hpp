@@ -9,16 +9,13 @@
 #include "solver/control/control_problem.hpp"
 #include "solver/control/validity.hpp"
 #include "solver/dynamics/nonlinear_plant.hpp"
+#include "solver/records/vocabulary.hpp"
 
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace tensegrity {
-
-enum class PlantKind { Linear, Nonlinear };
-const char* plant_kind_name(PlantKind kind);            // "linear", "nonlinear"
-bool parse_plant_kind(const std::string& text, PlantKind& out);
 
 struct CasePlant {
   PlantKind kind = PlantKind::Linear;

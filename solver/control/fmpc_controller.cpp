@@ -7,15 +7,6 @@
 
 namespace tensegrity {
 
-const char* saturation_mode_name(SaturationMode mode) {
-  switch (mode) {
-    case SaturationMode::None: return "none";
-    case SaturationMode::Clip: return "clip";
-    case SaturationMode::Qp: return "qp";
-  }
-  return "none";
-}
-
 namespace {
 
 // Map from plant coordinates to design coordinates for one r-block:

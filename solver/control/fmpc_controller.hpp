@@ -8,6 +8,7 @@
 #include "solver/control/fmpc.hpp"
 #include "solver/control/fmpc_design.hpp"
 #include "solver/dynamics/plant.hpp"
+#include "solver/records/vocabulary.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -16,8 +17,6 @@
 
 namespace tensegrity {
 
-enum class SaturationMode { None, Clip, Qp };
-const char* saturation_mode_name(SaturationMode mode);  // "none", "clip", "qp"
 
 // Input limits |u_i| <= limit_i, each in its input's unit (N for a force,
 // m for a rest-length change); +inf for an unlimited input.

@@ -8,19 +8,7 @@
 
 namespace tensegrity {
 
-const char* verdict_name(Verdict v) { return v == Verdict::Pass ? "pass" : "warn"; }
-
-Verdict Validity::overall() const {
-  const bool warn = sign_verdict == Verdict::Warn || displacement_verdict == Verdict::Warn ||
-                    strain_verdict == Verdict::Warn || (has_linear_difference && linear_difference_verdict == Verdict::Warn);
-  return warn ? Verdict::Warn : Verdict::Pass;
-}
-
 namespace {
-
-std::string element_label(const Model& model, int e) {
-  return model.elements[e].clustered ? "c" + std::to_string(e - model.member_count() + 1) : "m" + std::to_string(e + 1);
-}
 
 Verdict above(double value, double threshold) { return value > threshold ? Verdict::Warn : Verdict::Pass; }
 
@@ -44,7 +32,7 @@ Validity assess_validity(const Model& model, const RunResult& run, double dt, co
       if (first < 0) first = static_cast<int>(k);
       ++steps;
     }
-    if (steps > 0) v.sign_changes.push_back({element_label(model, e), cable ? "cable slack" : "strut in tension", steps, first * dt});
+    if (steps > 0) v.sign_changes.push_back({element_label(model, e), cable ? SignChangeKind::CableSlack : SignChangeKind::StrutInTension, steps, first * dt});
     const double EA = model.materials[el.material].E * el.area;
     const double strain = T.row(e).cwiseAbs().maxCoeff() / EA;
     if (strain > v.peak_strain) v.peak_strain = strain, v.peak_strain_member = element_label(model, e);

@@ -11,30 +11,32 @@
 //              "status": "ok" | "failed", "reason": "..."}]}
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "solver/io/file_names.hpp"
+#include "solver/records/run_record.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace tensegrity {
 
-inline constexpr const char* kPlantComparisonDir = "linear_vs_structure";
-inline constexpr const char* kPlantComparisonFile = "comparison.json";
 inline constexpr const char* kPlantComparisonFormat = "tensegrity-plant-comparison";
 inline constexpr int kPlantComparisonVersion = 1;
 
 struct PlantRun {
-  std::string folder, plant, role;  // role: "uncontrolled", "paper", "afsa"
+  std::string folder;
+  PlantKind plant = PlantKind::Linear;
+  std::string role;  // "uncontrolled", "paper", "afsa"
   std::vector<std::string> actuators;
   bool ok = true;
   std::string reason;  // why it failed
 };
 
 struct PlantComparisonFile {
-  std::string prestress = "settled";
+  PrestressMode prestress = PrestressMode::Settled;
   bool ok = true;
   std::string reason;       // why the comparison could not run (e.g. the settle failed)
-  nlohmann::json settle;    // the settled prestress state (prestress_json), or null
+  std::optional<PrestressRecord> settle;  // the settled prestress state (null: none)
   std::vector<PlantRun> runs;
 };
 

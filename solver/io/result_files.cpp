@@ -1,6 +1,9 @@
 #include "solver/io/result_files.hpp"
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/file_format.hpp"
+#include "solver/io/file_names.hpp"
+#include "solver/io/json_fields.hpp"
 #include "solver/io/json_file.hpp"
 #include "solver/model/input_file.hpp"
 #include "solver/model/json_reader.hpp"
@@ -47,27 +50,6 @@ void append_number(std::string& out, double v) {
 
 }  // namespace
 
-std::vector<std::string> SimulationResult::actuator_labels() const {
-  std::vector<std::string> l;
-  for (const auto& a : actuators) l.push_back(a.label);
-  return l;
-}
-
-const ActuatorRecord* SimulationResult::actuator(const std::string& label) const {
-  for (const auto& a : actuators)
-    if (a.label == label) return &a;
-  return nullptr;
-}
-
-int TimeHistory::node_column(int id) const {
-  auto it = std::find(node_ids.begin(), node_ids.end(), id);
-  return it == node_ids.end() ? -1 : static_cast<int>(it - node_ids.begin());
-}
-
-Eigen::VectorXd TimeHistory::along(int c, const Eigen::Vector3d& d) const {
-  return displacement.middleCols(3 * c, 3) * d;
-}
-
 std::vector<std::string> history_columns(const TimeHistory& h) {
   std::vector<std::string> c{"t_s"};
   for (size_t i = 0; i < h.node_ids.size(); ++i)
@@ -78,22 +60,207 @@ std::vector<std::string> history_columns(const TimeHistory& h) {
   return c;
 }
 
+namespace {
+
+// ---- writing the typed blocks (docs/result-format.md lists each key)
+
+nlohmann::json node_map(const std::map<int, double>& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [id, v] : m) j[std::to_string(id)] = v;
+  return j;
+}
+
+void settings_json(nlohmann::json& j, const RunSettings& s) {
+  j["setup_time_s"] = s.setup_time_s;
+  j["end_time_s"] = s.end_time_s;
+  j["newmark"] = {{"alpha", s.newmark_alpha}, {"delta", s.newmark_delta}};
+  j["gravity"] = s.gravity;
+  j["damping"] = {{"rayleigh_a0", s.rayleigh_a0}, {"rayleigh_a1", s.rayleigh_a1}};
+  j["objective_weights"] = {{"alpha", s.objective_alpha}, {"beta", s.objective_beta}};
+  j["history_rows"] = s.history_rows;
+}
+
+nlohmann::json validity_json(const Validity& v) {
+  nlohmann::json changes = nlohmann::json::array();
+  for (const auto& s : v.sign_changes)
+    changes.push_back({{"member", s.label},
+                       {"kind", sign_change_kind_name(s.kind)},
+                       {"steps", s.steps},
+                       {"first_time_s", s.first_time_s}});
+  nlohmann::json j;
+  j["verdict"] = verdict_name(v.overall());
+  j["sign_changes"] = {{"verdict", verdict_name(v.sign_verdict)}, {"members", changes}};
+  j["peak_displacement"] = {{"verdict", verdict_name(v.displacement_verdict)},
+                            {"peak_m", v.peak_displacement_m},
+                            {"node", v.peak_displacement_node},
+                            {"structure_size_m", v.structure_size_m},
+                            {"ratio", v.displacement_ratio},
+                            {"warn_above", v.thresholds.displacement_ratio}};
+  j["peak_strain"] = {{"verdict", verdict_name(v.strain_verdict)},
+                      {"strain", v.peak_strain},
+                      {"member", v.peak_strain_member},
+                      {"warn_above", v.thresholds.strain}};
+  if (v.has_linear_difference)
+    j["linear_vs_nonlinear"] = {{"verdict", verdict_name(v.linear_difference_verdict)},
+                                {"relative_difference", v.linear_difference},
+                                {"warn_above", v.thresholds.linear_difference}};
+  return j;
+}
+
+nlohmann::json fmpc_json(const FmpcRecord& f) {
+  return {{"prediction_horizon", f.prediction_horizon},
+          {"control_horizon", f.control_horizon},
+          {"Q", f.Q},
+          {"R", f.R},
+          {"input_timing", input_timing_name(f.timing)}};
+}
+
+nlohmann::json variant_json(const SaturationVariant& v) {
+  return {{"objective", v.objective},
+          {"peak_input", v.peak_input},
+          {"rms_input", v.rms_input},
+          {"saturated_steps", v.saturated_steps},
+          {"max_abs_m", node_map(v.max_abs_m)}};
+}
+
+// ---- reading them back
+
+RunSettings settings_from(const JsonFields& b) {
+  RunSettings s;
+  s.setup_time_s = b.num("setup_time_s");
+  s.end_time_s = b.num("end_time_s");
+  const JsonFields nm = b.sub("newmark"), damping = b.sub("damping"), weights = b.sub("objective_weights");
+  s.newmark_alpha = nm.num("alpha");
+  s.newmark_delta = nm.num("delta");
+  s.gravity = b.r.boolean(b.at("gravity"), "gravity");
+  s.rayleigh_a0 = damping.num("rayleigh_a0");
+  s.rayleigh_a1 = damping.num("rayleigh_a1");
+  s.objective_alpha = weights.num("alpha");
+  s.objective_beta = weights.num("beta");
+  s.history_rows = b.integer("history_rows");
+  return s;
+}
+
+Validity validity_from(const JsonFields& b) {
+  Validity v;
+  const JsonFields signs = b.sub("sign_changes"), disp = b.sub("peak_displacement"), strain = b.sub("peak_strain");
+  v.sign_verdict = signs.word("verdict", parse_verdict, "pass or warn");
+  for (size_t i = 0; i < signs.size("members"); ++i) {
+    const JsonFields m = signs.item("members", i);
+    SignChange c;
+    c.label = m.str("member");
+    c.kind = m.word("kind", parse_sign_change_kind, "cable slack or strut in tension");
+    c.steps = m.integer("steps");
+    c.first_time_s = m.num("first_time_s");
+    v.sign_changes.push_back(c);
+  }
+  v.displacement_verdict = disp.word("verdict", parse_verdict, "pass or warn");
+  v.peak_displacement_m = disp.num("peak_m");
+  v.peak_displacement_node = disp.integer("node");
+  v.structure_size_m = disp.num("structure_size_m");
+  v.displacement_ratio = disp.num("ratio");
+  v.thresholds.displacement_ratio = disp.num("warn_above");
+  v.strain_verdict = strain.word("verdict", parse_verdict, "pass or warn");
+  v.peak_strain = strain.num("strain");
+  v.peak_strain_member = strain.str("member");
+  v.thresholds.strain = strain.num("warn_above");
+  if (b.o.contains("linear_vs_nonlinear")) {
+    const JsonFields lin = b.sub("linear_vs_nonlinear");
+    v.has_linear_difference = true;
+    v.linear_difference_verdict = lin.word("verdict", parse_verdict, "pass or warn");
+    v.linear_difference = lin.num("relative_difference");
+    v.thresholds.linear_difference = lin.num("warn_above");
+  }
+  return v;
+}
+
+PrestressRecord prestress_from(const JsonFields& b) {
+  PrestressRecord p;
+  p.mode = b.word("mode", parse_prestress_mode, "as-given, self-equilibrated or settled");
+  p.summary = b.r.text(b.at("summary"), b.where("summary"));
+  p.max_force_change_N = b.num("max_force_change_N");
+  if (p.mode != PrestressMode::Settled) return p;
+  SettledState s;
+  s.max_node_movement_m = b.num("max_node_movement_m");
+  s.max_movement_node = b.integer("max_movement_node");
+  s.slack_cables = b.strings("slack_cables");
+  s.struts_in_tension = b.strings("struts_in_tension");
+  s.iterations = b.integer("iterations");
+  const JsonFields xyz = b.sub("reference_xyz");
+  for (const auto& item : xyz.o.items()) s.reference_xyz[xyz.id_key(item.key())] = b.r.vec3(item.value(), xyz.where(item.key()));
+  p.settled = std::move(s);
+  return p;
+}
+
+nlohmann::json prestress_block(const PrestressRecord& p) {
+  nlohmann::json j{{"mode", prestress_mode_name(p.mode)}, {"summary", p.summary}, {"max_force_change_N", p.max_force_change_N}};
+  if (!p.settled) return j;
+  const SettledState& s = *p.settled;
+  j["max_node_movement_m"] = s.max_node_movement_m;
+  j["max_movement_node"] = s.max_movement_node;
+  j["slack_cables"] = s.slack_cables;
+  j["struts_in_tension"] = s.struts_in_tension;
+  j["iterations"] = s.iterations;
+  nlohmann::json xyz = nlohmann::json::object();
+  for (const auto& [id, x] : s.reference_xyz) xyz[std::to_string(id)] = vec3(x);
+  j["reference_xyz"] = xyz;
+  return j;
+}
+
+FmpcRecord fmpc_from(const JsonFields& top) {
+  const JsonFields b = top.sub("fmpc");
+  FmpcRecord f;
+  f.prediction_horizon = b.integer("prediction_horizon");
+  f.control_horizon = b.integer("control_horizon");
+  f.Q = b.num("Q");
+  f.R = b.num("R");
+  f.timing = b.word("input_timing", parse_input_timing, "hold or next-sample");
+  if (top.o.contains("saturated_steps")) f.saturated_steps = top.integer("saturated_steps");
+  if (top.o.contains("qp_iterations")) f.qp_iterations = top.count("qp_iterations");
+  if (top.o.contains("saturation_variants")) {
+    const JsonFields vs = top.sub("saturation_variants");
+    for (const auto& [key, v] : vs.o.items()) {
+      SaturationMode mode;
+      const std::string place = JsonReader::child(vs.place, key);
+      if (!parse_saturation_mode(key, mode) || mode == SaturationMode::None) top.r.fail(place, "not \"clip\" or \"qp\"");
+      const JsonFields e(top.r, v, place);
+      SaturationVariant sv;
+      sv.objective = e.num("objective");
+      sv.peak_input = e.num("peak_input");
+      sv.rms_input = e.num("rms_input");
+      sv.saturated_steps = e.integer("saturated_steps");
+      const JsonFields max = e.sub("max_abs_m");
+      for (const auto& item : max.o.items()) sv.max_abs_m[max.id_key(item.key())] = max.num(item.key());
+      f.saturation_variants[mode] = sv;
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+nlohmann::json prestress_json(const PrestressRecord& p) { return prestress_block(p); }
+
+PrestressRecord prestress_from_json(const nlohmann::json& j, const JsonReader& reader, const std::string& place) {
+  return prestress_from(JsonFields(reader, j, place));
+}
+
 nlohmann::json to_json(const SimulationResult& r) {
-  nlohmann::json j = r.extra.is_object() ? r.extra : nlohmann::json::object();
-  j["format"] = kResultFormat;
-  j["version"] = kResultVersion;
+  nlohmann::json j = nlohmann::json::object();
+  write_format(j, kResultFormat, kResultVersion);
   j["model"] = r.model;
   j["model_name"] = r.model_name;
   j["case"] = r.case_label;
-  j["controller"] = r.controller;
-  j["plant"] = r.plant;
-  j["saturation_mode"] = r.saturation_mode;
+  j["controller"] = controller_name(r.controller);
+  j["plant"] = plant_kind_name(r.plant);
+  j["saturation_mode"] = saturation_mode_name(r.saturation_mode);
   j["saturation_N"] = r.saturation_N ? nlohmann::json(*r.saturation_N) : nlohmann::json(nullptr);
   j["saturation_m"] = r.saturation_m ? nlohmann::json(*r.saturation_m) : nlohmann::json(nullptr);
   nlohmann::json acts = nlohmann::json::array();
   for (const auto& a : r.actuators) {
-    nlohmann::json e{{"label", a.label}, {"kind", a.kind}, {"unit", a.unit}, {"peak", a.peak}, {"rms", a.rms}};
-    if (a.kind == "nodal-force") e["direction"] = vec3(a.direction);
+    nlohmann::json e{{"label", a.label}, {"kind", actuator_kind_name(a.kind)}, {"unit", a.unit()},
+                     {"peak", a.peak},   {"rms", a.rms}};
+    if (a.force()) e["direction"] = vec3(a.direction);
     acts.push_back(e);
   }
   j["actuators"] = acts;
@@ -112,32 +279,45 @@ nlohmann::json to_json(const SimulationResult& r) {
   j["objective"] = r.objective;
   j["wall_time_s"] = r.wall_time_s;
   j["history"] = r.history;
+  if (r.settings) settings_json(j, *r.settings);
+  if (r.uncontrolled_objective) j["uncontrolled"] = {{"objective", *r.uncontrolled_objective}};
+  if (r.validity) j["validity"] = validity_json(*r.validity);
+  if (r.prestress) j["prestress"] = prestress_block(*r.prestress);
+  if (r.nonlinear) {
+    j["nonlinear"] = {{"newton_iterations_per_step", r.nonlinear->newton_iterations_per_step},
+                      {"newton_iterations_max", r.nonlinear->newton_iterations_max},
+                      {"substepped_steps", r.nonlinear->substepped_steps}};
+    j["linear_model"] = {{"objective", r.nonlinear->linear_model_objective}};
+  }
+  if (r.fmpc) {
+    j["fmpc"] = fmpc_json(*r.fmpc);
+    j["saturated_steps"] = r.fmpc->saturated_steps;
+    if (r.fmpc->qp_iterations) j["qp_iterations"] = *r.fmpc->qp_iterations;
+    if (!r.fmpc->saturation_variants.empty()) {
+      nlohmann::json v = nlohmann::json::object();
+      for (const auto& [mode, variant] : r.fmpc->saturation_variants) v[saturation_mode_name(mode)] = variant_json(variant);
+      j["saturation_variants"] = v;
+    }
+  }
   return j;
 }
 
 SimulationResult simulation_result_from_json(const nlohmann::json& j, const std::string& file) {
   const JsonReader rd(file);
   using J = JsonReader;
-  rd.object(j, "(top level)");
-  if (rd.string(rd.require(j, "format", ""), "format") != kResultFormat)
-    rd.fail("format", std::string("not \"") + kResultFormat + "\"");
-  const int version = rd.integer(rd.require(j, "version", ""), "version");
-  if (version != kResultVersion)
-    rd.fail("version", "unsupported version " + std::to_string(version) + " (this reader knows " +
-                           std::to_string(kResultVersion) + "; rerun the simulation to rewrite it)");
+  read_format(rd, j, kResultFormat, {kResultVersion}, "rerun the simulation to rewrite it");
   SimulationResult r;
-  auto str = [&](const char* key) { return rd.string(rd.require(j, key, ""), key); };
+  const JsonFields top(rd, j);
   auto num = [&](const nlohmann::json& o, const char* key, const std::string& place) {
     return rd.number(rd.require(o, key, place), J::child(place, key));
   };
-  r.model = str("model");
-  r.model_name = str("model_name");
-  r.case_label = str("case");
-  r.controller = str("controller");
-  if (r.controller != "none" && r.controller != "fmpc") rd.fail("controller", "not \"none\" or \"fmpc\"");
-  r.plant = str("plant");
-  if (r.plant != "linear" && r.plant != "nonlinear") rd.fail("plant", "not \"linear\" or \"nonlinear\"");
-  r.saturation_mode = str("saturation_mode");
+  r.model = top.str("model");
+  r.model_name = top.str("model_name");
+  r.case_label = top.str("case");
+  if (!parse_controller(top.str("controller"), r.controller)) rd.fail("controller", "not \"none\" or \"fmpc\"");
+  if (!parse_plant_kind(top.str("plant"), r.plant)) rd.fail("plant", "not \"linear\" or \"nonlinear\"");
+  if (!parse_saturation_mode(top.str("saturation_mode"), r.saturation_mode))
+    rd.fail("saturation_mode", "not \"none\", \"clip\" or \"qp\"");
   auto limit = [&](const char* key, std::optional<double>& out) {
     const auto& s = rd.require(j, key, "");
     if (!s.is_null()) out = rd.positive(s, key);
@@ -150,13 +330,14 @@ SimulationResult simulation_result_from_json(const nlohmann::json& j, const std:
     const auto& a = rd.object(acts[i], place);
     ActuatorRecord rec;
     rec.label = rd.string(rd.require(a, "label", place), J::child(place, "label"));
-    rec.kind = rd.string(rd.require(a, "kind", place), J::child(place, "kind"));
-    if (rec.kind != "nodal-force" && rec.kind != "member-length" && rec.kind != "cluster-length")
-      rd.fail(J::child(place, "kind"), "unknown actuator kind \"" + rec.kind + "\"");
-    rec.unit = rd.string(rd.require(a, "unit", place), J::child(place, "unit"));
+    const std::string kind = rd.string(rd.require(a, "kind", place), J::child(place, "kind"));
+    if (!parse_actuator_kind(kind, rec.kind)) rd.fail(J::child(place, "kind"), "unknown actuator kind \"" + kind + "\"");
+    const std::string unit = rd.string(rd.require(a, "unit", place), J::child(place, "unit"));
+    if (unit != rec.unit())
+      rd.fail(J::child(place, "unit"), "\"" + unit + "\" is not the unit of a " + kind + " input (" + rec.unit() + ")");
     rec.peak = num(a, "peak", place);
     rec.rms = num(a, "rms", place);
-    if (rec.kind == "nodal-force") rec.direction = rd.vec3(rd.require(a, "direction", place), J::child(place, "direction"));
+    if (rec.force()) rec.direction = rd.vec3(rd.require(a, "direction", place), J::child(place, "direction"));
     r.actuators.push_back(rec);
   }
   r.observed_direction = rd.vec3(rd.require(j, "observed_direction", ""), "observed_direction");
@@ -180,27 +361,31 @@ SimulationResult simulation_result_from_json(const nlohmann::json& j, const std:
   r.observed_nodes = id_list(rd, rd.require(j, "observed_nodes", ""), "observed_nodes");
   r.objective = rd.number(rd.require(j, "objective", ""), "objective");
   r.wall_time_s = rd.number(rd.require(j, "wall_time_s", ""), "wall_time_s");
-  r.history = str("history");
+  r.history = top.str("history");
   if (r.history.empty() || r.history.find('/') != std::string::npos || r.history.find('\\') != std::string::npos ||
       r.history == "." || r.history == "..")
     rd.fail("history", "must name a file in the result's folder");
-  if (j.contains("prestress") && rd.object(j["prestress"], "prestress").contains("reference_xyz")) {
-    const auto& xyz = rd.object(j["prestress"]["reference_xyz"], "prestress.reference_xyz");
-    for (const auto& [key, v] : xyz.items()) {
-      const std::string place = "prestress.reference_xyz." + key;
-      r.reference_xyz[parse_id(rd, key, place)] = rd.vec3(v, place);
-    }
+  // The blocks a run writes beside the summary; hand-made files may lack them.
+  if (j.contains("newmark")) r.settings = settings_from(top);
+  if (j.contains("uncontrolled")) r.uncontrolled_objective = top.sub("uncontrolled").num("objective");
+  if (j.contains("validity")) r.validity = validity_from(top.sub("validity"));
+  if (j.contains("prestress")) r.prestress = prestress_from(top.sub("prestress"));
+  if (j.contains("nonlinear")) {
+    const JsonFields n = top.sub("nonlinear");
+    NonlinearRecord nl;
+    nl.newton_iterations_per_step = n.num("newton_iterations_per_step");
+    nl.newton_iterations_max = n.integer("newton_iterations_max");
+    nl.substepped_steps = n.integer("substepped_steps");
+    nl.linear_model_objective = top.sub("linear_model").num("objective");
+    r.nonlinear = nl;
   }
-  static const char* known[] = {"format", "version", "model", "model_name", "case", "controller", "plant",
-                                "saturation_mode", "saturation_N", "saturation_m", "actuators",
-                                "observed_direction", "time_step_s", "steps", "nodes", "observed_nodes",
-                                "objective", "wall_time_s", "history"};
-  r.extra = j;
-  for (const char* k : known) r.extra.erase(k);
+  if (j.contains("fmpc")) r.fmpc = fmpc_from(top);
   return r;
 }
 
-void write_simulation(const std::string& dir, const SimulationResult& result, const TimeHistory& h) {
+void write_simulation(const std::string& dir, const SimulationRecord& record) {
+  const SimulationResult& result = record.result;
+  const TimeHistory& h = record.history;
   const auto rows = h.t.size();
   const auto nn = static_cast<Eigen::Index>(h.node_ids.size());
   if (h.free_axes.size() != h.node_ids.size() || h.displacement.rows() != rows || h.displacement.cols() != 3 * nn ||
@@ -219,7 +404,7 @@ void write_simulation(const std::string& dir, const SimulationResult& result, co
   // result.json goes first, the new one last; killed in between, the folder
   // has no result.json (and one complete history.csv, old or new).
   const std::string json = to_json(result).dump(2) + "\n";
-  const fs::path res = d / "result.json";
+  const fs::path res = d / kResultFile;
   fs::remove(res, ec);
   if (ec) throw std::runtime_error(res.string() + ": cannot replace: " + ec.message());
 
@@ -263,7 +448,7 @@ void write_simulation(const std::string& dir, const SimulationResult& result, co
 }
 
 SimulationResult read_simulation_result(const std::string& dir) {
-  const std::string file = (fs::path(dir) / "result.json").string();
+  const std::string file = (fs::path(dir) / kResultFile).string();
   return simulation_result_from_json(read_json_file(file), file);
 }
 
@@ -363,9 +548,8 @@ TimeHistory read_history(const std::string& path) {
   return h;
 }
 
-SimulationFiles read_simulation(const std::string& dir) {
-  SimulationFiles f;
-  f.dir = dir;
+SimulationRecord read_simulation(const std::string& dir) {
+  SimulationRecord f;
   f.result = read_simulation_result(dir);
   const std::string path = (fs::path(dir) / f.result.history).string();
   f.history = read_history(path);

@@ -1,6 +1,7 @@
 #include "solver/io/study_file.hpp"
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/file_format.hpp"
 #include "solver/io/json_file.hpp"
 #include "solver/model/json_reader.hpp"
 
@@ -10,8 +11,7 @@ namespace tensegrity {
 
 void write_study_file(const std::string& dir, const StudyFile& s) {
   nlohmann::json j;
-  j["format"] = kStudyFormat;
-  j["version"] = kStudyVersion;
+  write_format(j, kStudyFormat, kStudyVersion);
   j["title"] = s.title;
   j["structures"] = nlohmann::json::array();
   for (const auto& e : s.structures)
@@ -28,11 +28,7 @@ StudyFile read_study_file(const std::string& dir) {
   const JsonReader r(file);
   using J = JsonReader;
   const nlohmann::json j = read_json_file(file);
-  r.object(j, "(top level)");
-  if (r.string(r.require(j, "format", ""), "format") != kStudyFormat)
-    r.fail("format", std::string("expected \"") + kStudyFormat + "\"");
-  const int version = r.integer(r.require(j, "version", ""), "version");
-  if (version != kStudyVersion) r.fail("version", "unsupported version " + std::to_string(version));
+  read_format(r, j, kStudyFormat, {kStudyVersion});
   StudyFile s;
   if (j.contains("title")) s.title = r.string(j["title"], "title");
   if (j.contains("metadata")) s.metadata = r.object(j["metadata"], "metadata");

@@ -4,6 +4,8 @@
 // every frame). Paths in study.json are relative to its folder.
 #pragma once
 
+#include "solver/io/file_names.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -13,8 +15,6 @@ namespace tensegrity {
 
 inline constexpr const char* kStudyFormat = "tensegrity-study";
 inline constexpr int kStudyVersion = 1;
-inline constexpr const char* kStudyFileName = "study.json";
-inline constexpr const char* kAnimationFileName = "animation.json";
 
 struct StudyStructure {
   std::string dir;           // folder of the structure's runs, relative to study.json

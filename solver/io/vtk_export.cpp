@@ -1,6 +1,7 @@
 #include "solver/io/vtk_export.hpp"
 
 #include "solver/io/atomic_file.hpp"
+#include "solver/io/file_names.hpp"
 #include "solver/io/result_files.hpp"
 
 #include <cstdio>
@@ -44,10 +45,10 @@ std::string find_result_model(const std::string& given, const std::string& resul
 
 VtkExportSummary export_vtk(const std::string& result_dir, const std::string& out_dir, const VtkExportOptions& o) {
   if (o.every < 1) throw ModelError("command line", "--every", "must be at least 1 (got " + std::to_string(o.every) + ")");
-  const SimulationFiles files = read_simulation(result_dir);
+  const SimulationRecord files = read_simulation(result_dir);
   const SimulationResult& result = files.result;
   const TimeHistory& history = files.history;
-  const std::string result_file = (fs::path(result_dir) / "result.json").string();
+  const std::string result_file = (fs::path(result_dir) / kResultFile).string();
   VtkExportSummary s;
   s.model = o.model.empty() ? find_result_model(result.model, result_dir) : o.model;
   if (s.model.empty())
@@ -63,7 +64,7 @@ VtkExportSummary export_vtk(const std::string& result_dir, const std::string& ou
 
   vtk::LineMesh mesh = vtk::line_mesh(model);
   // A run from a settled prestress moves about the settled coordinates.
-  for (const auto& [id, xyz] : result.reference_xyz) {
+  for (const auto& [id, xyz] : result.reference_xyz()) {
     auto it = model.index_of_id.find(id);
     if (it == model.index_of_id.end())
       throw ModelError(result_file, "prestress.reference_xyz." + std::to_string(id),

@@ -47,6 +47,7 @@ struct NodeResidual {
   int node_id = 0;
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
   double norm_N = 0.0;
+  bool operator==(const NodeResidual&) const = default;
 };
 
 // An element whose force has the wrong sign for its kind, or no force.
@@ -66,6 +67,7 @@ struct EquilibriumCheck {
   double residual_norm_N = 0.0;          // ||A t||_2 over all free DOFs
   double max_member_force_N = 0.0;       // max |t_e|
   double residual_relative = 0.0;        // residual_max_N / max_member_force_N (0 if no force)
+  bool operator==(const EquilibriumCheck&) const = default;
 };
 
 // Above this many free DOFs the stiffness check uses the sparse solvers
@@ -81,6 +83,7 @@ struct StiffnessCheck {
   double tolerance_N_per_m = 0.0;        // eigenvalue_tolerance(dof_count, roundoff multiple) * max |eigenvalue|
   int nonpositive_eigenvalue_count = 0;  // eigenvalues <= tolerance_N_per_m
   bool positive_definite = false;
+  bool operator==(const StiffnessCheck&) const = default;
 };
 
 // Dimensions of the four subspaces of A (free DOFs x elements), rank r:
@@ -98,6 +101,7 @@ struct SubspaceCounts {
   int mechanism_count = 0;               // m = n_free_dofs - r
   int rigid_body_mode_count = 0;         // rigid motions the supports leave free
   int internal_mechanism_count = 0;      // m - rigid_body_mode_count
+  bool operator==(const SubspaceCounts&) const = default;
 };
 
 enum class SelfStressStatus {

@@ -7,13 +7,23 @@
 
 namespace tensegrity {
 
+std::string element_label(const Model& model, int e) {
+  return model.elements.at(static_cast<size_t>(e)).clustered ? "c" + std::to_string(e - model.member_count() + 1)
+                                                             : "m" + std::to_string(e + 1);
+}
+
 std::string actuator_label(const Model& model, const Actuator& a) {
-  switch (a.kind) {
-    case ActuatorKind::NodalForce: return "n" + std::to_string(model.node_id(a.target));
-    case ActuatorKind::MemberLength: return "m" + std::to_string(a.target + 1);
-    case ActuatorKind::ClusterLength: return "c" + std::to_string(a.target - model.member_count() + 1);
-  }
-  return "?";
+  if (a.kind == ActuatorKind::NodalForce) return "n" + std::to_string(model.node_id(a.target));
+  return element_label(model, a.target);
+}
+
+bool parse_actuator_kind(const std::string& text, ActuatorKind& out) {
+  for (ActuatorKind k : {ActuatorKind::NodalForce, ActuatorKind::MemberLength, ActuatorKind::ClusterLength})
+    if (text == actuator_kind_name(k)) {
+      out = k;
+      return true;
+    }
+  return false;
 }
 
 std::vector<std::string> actuator_labels(const Model& model, const ActuatorSet& set) {

@@ -38,12 +38,17 @@ struct Actuator {
 
 using ActuatorSet = std::vector<Actuator>;
 
+// "m23" (members[22]) or "c2" (clustered_cables[1]): the name result files
+// and rest-length actuators give elements[element].
+std::string element_label(const Model& model, int element);
 // "n4", "m23", "c2" for the model's numbering.
 std::string actuator_label(const Model& model, const Actuator& a);
 std::vector<std::string> actuator_labels(const Model& model, const ActuatorSet& set);
 // The unit of the actuator's input: "N" or "m".
 const char* actuator_unit(const Actuator& a);
 const char* actuator_kind_name(ActuatorKind kind);  // "nodal-force", "member-length", "cluster-length"
+// Those names; false for anything else.
+bool parse_actuator_kind(const std::string& text, ActuatorKind& out);
 
 // One label ("n4", "4", "m23", "c2") of `model`; a nodal force acts along
 // `direction`. Throws ModelError(file, place, ...) naming what is wrong: an

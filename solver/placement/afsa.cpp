@@ -39,7 +39,6 @@ AfsaOptions in_slot_units(const AfsaOptions& o, int n) {
   return s;
 }
 
-const char* to_string(MoveUnits u) { return u == MoveUnits::Range ? "range" : "slots"; }
 
 const char* to_string(Behaviour b) {
   switch (b) {

@@ -36,21 +36,19 @@
 #pragma once
 
 #include "solver/placement/placement_search.hpp"
+#include "solver/records/vocabulary.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace tensegrity::placement {
 
-enum class Congestion {
-  FoodShare,  // delta * n_f * O_c < O_i  (default, see above)
-  AsPrinted,  // O_c / n_f < delta * O_i  (the paper's text, literally)
-};
-
-enum class MoveUnits {
-  Slots,  // Visual and Step in candidate slots (the paper)
-  Range,  // Visual and Step as fractions of the candidate range n - 1
-};
+// FoodShare: delta * n_f * O_c < O_i (default, see above); AsPrinted:
+// O_c / n_f < delta * O_i (the paper's text, literally).
+using Congestion = AfsaCongestion;
+// Slots: Visual and Step in candidate slots (the paper); Range: as fractions
+// of the candidate range n - 1.
+using MoveUnits = AfsaMoveUnits;
 
 struct AfsaOptions {
   int fish = 180;          // N
@@ -73,7 +71,6 @@ inline constexpr double kRangeStep = 0.1;
 // `options` with Visual and Step in slots for n candidates: unchanged in
 // MoveUnits::Slots, times max(n - 1, 1) in MoveUnits::Range.
 AfsaOptions in_slot_units(const AfsaOptions& options, int n);
-const char* to_string(MoveUnits u);  // "slots", "range"
 
 
 // What `optimize` uses unless told otherwise (docs/afsa.md, "Stop rule").

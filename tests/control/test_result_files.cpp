@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -23,16 +25,19 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
+// Every block of the record set, with values that need every digit.
 SimulationResult sample() {
   SimulationResult r;
   r.model = "models/x.json";
   r.model_name = "x";
   r.case_label = "fmpc n2,m5";
-  r.controller = "fmpc";
-  r.saturation_mode = "clip";
+  r.controller = Controller::Fmpc;
+  r.plant = PlantKind::Nonlinear;
+  r.saturation_mode = SaturationMode::Clip;
   r.saturation_N = 1234.5;
-  r.actuators = {{"n2", "nodal-force", "N", Eigen::Vector3d(1, 0, 0), 1234.5, 99.0},
-                 {"m5", "member-length", "m", Eigen::Vector3d::Zero(), 3e-3, 1e-3}};
+  ActuatorRecord force{"n2", ActuatorKind::NodalForce, Eigen::Vector3d(1, 0, 0), 1234.5, 99.0};
+  ActuatorRecord length{"m5", ActuatorKind::MemberLength, Eigen::Vector3d::Zero(), 3e-3, 1e-3};
+  r.actuators = {force, length};
   r.observed_direction = Eigen::Vector3d(0, 0, 1);
   r.time_step_s = 0.02;
   r.steps = 2;
@@ -40,12 +45,32 @@ SimulationResult sample() {
   n.max_abs_m = 0.1 + 1e-17, n.mean_abs_m = 1.0 / 3.0, n.control_rate = 0.25, n.uncontrolled_max_abs_m = 0.4;
   n.max_abs_xyz_m = Eigen::Vector3d(0.01, 0.02, 0.1);
   r.nodes[2] = n;
-  n.control_rate = std::numeric_limits<double>::quiet_NaN();  // a node that never moved
+  n.control_rate = 0.5;
   r.nodes[5] = n;
   r.observed_nodes = {2, 5};
   r.objective = std::acos(-1.0);
   r.wall_time_s = 0.001;
-  r.extra["fmpc"] = {{"prediction_horizon", 10}};
+  r.settings = RunSettings{0.25, 30.0, 0.3025, 0.6, true, 0.1 / 3.0, 1e-3 / 7.0, 0.5, 1.0, 3};
+  r.uncontrolled_objective = std::exp(1.0);
+  Validity v;
+  v.sign_changes = {{"m3", SignChangeKind::CableSlack, 4, 0.06}, {"m7", SignChangeKind::StrutInTension, 1, 0.02}};
+  v.sign_verdict = Verdict::Warn;
+  v.peak_displacement_m = 0.7, v.structure_size_m = 6.0, v.displacement_ratio = 0.7 / 6.0;
+  v.peak_displacement_node = 5;
+  v.displacement_verdict = Verdict::Warn;
+  v.peak_strain = 1.5e-3, v.peak_strain_member = "m3";
+  v.has_linear_difference = true, v.linear_difference = 0.125, v.linear_difference_verdict = Verdict::Warn;
+  v.thresholds = {0.02, 3e-3, 0.1};
+  r.validity = v;
+  SettledState settled{0.003, 5, {"m3"}, {}, 12, {{2, Eigen::Vector3d(1.0 / 3.0, 0, 2)}, {5, Eigen::Vector3d(0, 1, 0)}}};
+  r.prestress = PrestressRecord{PrestressMode::Settled, "settled in 12 iterations", 4.5e3, settled};
+  r.nonlinear = NonlinearRecord{2.25, 4, 1, 1.0 / 7.0};
+  FmpcRecord f;
+  f.prediction_horizon = 10, f.control_horizon = 8, f.Q = 1e7, f.R = 1e-2, f.timing = InputTiming::Hold;
+  f.saturated_steps = 17, f.qp_iterations = 123;
+  f.saturation_variants[SaturationMode::Clip] = {2.5, 1234.5, 99.0, 17, {{2, 0.1}, {5, 0.2}}};
+  f.saturation_variants[SaturationMode::Qp] = {2.25, 1234.5, 98.0, 16, {{2, 0.09}, {5, 0.19}}};
+  r.fmpc = f;
   return r;
 }
 
@@ -73,19 +98,34 @@ TEST(ResultFiles, RoundTripIsExact) {
   // t, ux uy uz of node 2, ux uz of node 5 (uy is held), inputs, element forces.
   EXPECT_EQ(columns, (std::vector<std::string>{"t_s", "ux_2", "uy_2", "uz_2", "ux_5", "uz_5", "u_n2", "u_m5",
                                                "N_m1", "N_c1"}));
-  write_simulation(d.string(), r, h);
-  const SimulationFiles back = read_simulation(d.string());
+  write_simulation(d.string(), {r, h});
+  const SimulationRecord back = read_simulation(d.string());
+  // Every field of every block comes back exactly (the record's ==).
+  EXPECT_TRUE(back.result == r);
   EXPECT_EQ(back.result.nodes.at(2).max_abs_m, r.nodes.at(2).max_abs_m);
-  EXPECT_EQ(back.result.nodes.at(2).mean_abs_m, 1.0 / 3.0);
-  EXPECT_EQ(*back.result.nodes.at(2).control_rate, 0.25);
-  EXPECT_TRUE(std::isnan(*back.result.nodes.at(5).control_rate));  // NaN is written as null
   EXPECT_EQ(back.result.objective, std::acos(-1.0));
-  EXPECT_EQ(*back.result.saturation_N, 1234.5);
   EXPECT_FALSE(back.result.saturation_m.has_value());
-  EXPECT_EQ(back.result.actuator_labels(), (std::vector<std::string>{"n2", "m5"}));
-  EXPECT_EQ(back.result.actuator("m5")->unit, "m");
-  EXPECT_EQ(back.result.actuator("n2")->direction, Eigen::Vector3d(1, 0, 0));
-  EXPECT_EQ(back.result.extra["fmpc"]["prediction_horizon"], 10);
+  EXPECT_STREQ(back.result.actuator("m5")->unit(), "m");
+  EXPECT_EQ(back.result.reference_xyz().at(2), Eigen::Vector3d(1.0 / 3.0, 0, 2));
+  // Each block changed alone is seen: the comparison is not vacuous.
+  for (const auto& change : std::vector<std::function<void(SimulationResult&)>>{
+           [](SimulationResult& x) { x.settings->history_rows = 4; },
+           [](SimulationResult& x) { x.validity->sign_changes[1].kind = SignChangeKind::CableSlack; },
+           [](SimulationResult& x) { x.prestress->settled->reference_xyz[5].z() = 1e-9; },
+           [](SimulationResult& x) { x.nonlinear->newton_iterations_max = 5; },
+           [](SimulationResult& x) { x.fmpc->saturation_variants[SaturationMode::Qp].max_abs_m[5] = 0.3; },
+           [](SimulationResult& x) { x.uncontrolled_objective.reset(); }}) {
+    SimulationResult changed = r;
+    change(changed);
+    write_simulation(d.string(), {changed, h});
+    EXPECT_TRUE(read_simulation(d.string()).result == changed);
+    EXPECT_FALSE(read_simulation(d.string()).result == r);
+  }
+  // A node that never moved has no control rate: NaN is written as null.
+  SimulationResult still = r;
+  still.nodes[5].control_rate = std::numeric_limits<double>::quiet_NaN();
+  write_simulation(d.string(), {still, h});
+  EXPECT_TRUE(std::isnan(*read_simulation(d.string()).result.nodes.at(5).control_rate));
   // Shortest round-trip form: bit exact.
   EXPECT_TRUE(back.history.t == h.t);
   EXPECT_TRUE(back.history.displacement == h.displacement);
@@ -144,11 +184,52 @@ TEST(ResultFiles, ReaderRejectsBadDocumentsNamingThePlace) {
   EXPECT_EQ(place_of([&] { read_history((d / "h.csv").string()); }), "line 2, column 2");
 }
 
+// A result.json as the first version 2 writer wrote it (docs/result-format.md
+// of that release: no validity, prestress or nonlinear blocks) still loads,
+// with those blocks absent.
+TEST(ResultFiles, AnEarlyVersion2FileStillLoads) {
+  const fs::path d = scratch("early");
+  fs::create_directories(d);
+  std::ofstream(d / "result.json") << R"({
+  "format": "tensegrity-result", "version": 2, "model": "models/prism3.json", "model_name": "prism3",
+  "case": "fmpc n2", "controller": "fmpc", "plant": "linear", "saturation_mode": "none",
+  "saturation_N": null, "saturation_m": null,
+  "actuators": [{"label": "n2", "kind": "nodal-force", "unit": "N", "direction": [0, 0, 1], "peak": 12.5, "rms": 3.0}],
+  "observed_direction": [0, 0, 1], "time_step_s": 0.02, "steps": 2,
+  "nodes": {"2": {"max_abs_m": 0.01, "mean_abs_m": 0.005, "control_rate": 0.5, "uncontrolled_max_abs_m": 0.02}},
+  "observed_nodes": [2], "objective": 0.015, "wall_time_s": 0.1, "history": "history.csv",
+  "setup_time_s": 0.2, "end_time_s": 0.04, "newmark": {"alpha": 0.25, "delta": 0.5}, "gravity": false,
+  "damping": {"rayleigh_a0": 0.1, "rayleigh_a1": 0.001}, "objective_weights": {"alpha": 1, "beta": 1},
+  "history_rows": 3, "uncontrolled": {"objective": 0.03},
+  "fmpc": {"prediction_horizon": 10, "control_horizon": 10, "Q": 1e7, "R": 0.01, "input_timing": "hold"},
+  "saturated_steps": 0})";
+  const SimulationResult r = read_simulation_result(d.string());
+  EXPECT_EQ(r.controller, Controller::Fmpc);
+  EXPECT_FALSE(r.validity.has_value());
+  EXPECT_FALSE(r.prestress.has_value());
+  EXPECT_FALSE(r.nonlinear.has_value());
+  ASSERT_TRUE(r.settings.has_value());
+  EXPECT_EQ(r.settings->history_rows, 3);
+  EXPECT_EQ(*r.uncontrolled_objective, 0.03);
+  ASSERT_TRUE(r.fmpc.has_value());
+  EXPECT_EQ(r.fmpc->timing, InputTiming::Hold);
+  EXPECT_TRUE(r.reference_xyz().empty());
+  // A unit that does not belong to the kind is refused, naming the place.
+  std::string text;
+  {
+    std::ifstream in(d / "result.json");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("\"unit\": \"N\""), 11, "\"unit\": \"m\"");
+  std::ofstream(d / "result.json") << text;
+  EXPECT_EQ(place_of([&] { read_simulation_result(d.string()); }), "actuators[0].unit");
+}
+
 TEST(ResultFiles, AHistoryThatDoesNotBelongIsRefused) {
   const fs::path d = scratch("mismatch");
   SimulationResult r = sample();
   r.steps = 3;  // the history has 3 rows: steps + 1 would be 4
-  write_simulation(d.string(), r, sample_history());
+  write_simulation(d.string(), {r, sample_history()});
   EXPECT_EQ(place_of([&] { read_simulation(d.string()); }), "");
 }
 
@@ -156,7 +237,7 @@ TEST(ResultFiles, NonFiniteHistoryIsRefusedAndNothingIsWritten) {
   const fs::path d = scratch("nan");
   TimeHistory h = sample_history();
   h.displacement(1, 1) = std::nan("");
-  EXPECT_THROW(write_simulation(d.string(), sample(), h), std::logic_error);
+  EXPECT_THROW(write_simulation(d.string(), {sample(), h}), std::logic_error);
   EXPECT_FALSE(fs::exists(d / "result.json"));
   EXPECT_FALSE(fs::exists(d / "history.csv"));
 }

@@ -49,10 +49,10 @@ TEST(SimulateCli, WritesConsistentResultAndHistory) {
   const Cli r = cli("simulate " + kTower + " --controller fmpc --actuators 4,11,12,18" + kShort +
                     " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const SimulationFiles f = read_simulation(out.string());
+  const SimulationRecord f = read_simulation(out.string());
   const SimulationResult& res = f.result;
   const TimeHistory& h = f.history;
-  EXPECT_EQ(res.controller, "fmpc");
+  EXPECT_EQ(res.controller, Controller::Fmpc);
   EXPECT_EQ(res.actuator_labels(), (std::vector<std::string>{"n4", "n11", "n12", "n18"}));
   EXPECT_EQ(res.steps, 100);
   EXPECT_EQ(res.nodes.size(), 24u);  // every free node
@@ -81,10 +81,10 @@ TEST(SimulateCli, WritesConsistentResultAndHistory) {
     const Eigen::VectorXd u = h.inputs.col(static_cast<Eigen::Index>(a));
     EXPECT_DOUBLE_EQ(res.actuators[a].peak, u.cwiseAbs().maxCoeff());
     EXPECT_NEAR(res.actuators[a].rms, std::sqrt(u.squaredNorm() / u.size()), 1e-12 * res.actuators[a].rms);
-    EXPECT_EQ(res.actuators[a].unit, "N");
+    EXPECT_STREQ(res.actuators[a].unit(), "N");
   }
-  EXPECT_TRUE(res.extra.contains("fmpc"));
-  EXPECT_EQ(res.extra["fmpc"]["prediction_horizon"], 20);
+  ASSERT_TRUE(res.fmpc.has_value());
+  EXPECT_EQ(res.fmpc->prediction_horizon, 20);
   for (auto& p : fs::directory_iterator(out)) EXPECT_EQ(p.path().string().find(".tmp"), std::string::npos);
 }
 
@@ -93,7 +93,7 @@ TEST(SimulateCli, UncontrolledAndBothSaturationVariants) {
   Cli r = cli("simulate " + kTower + " --controller none" + kShort + " --out " + none.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const SimulationResult base = read_simulation_result(none.string());
-  EXPECT_EQ(base.controller, "none");
+  EXPECT_EQ(base.controller, Controller::None);
   EXPECT_TRUE(base.actuators.empty());
   EXPECT_FALSE(base.nodes.begin()->second.control_rate.has_value());
 
@@ -102,13 +102,14 @@ TEST(SimulateCli, UncontrolledAndBothSaturationVariants) {
           " --out " + sat.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const SimulationResult s = read_simulation_result(sat.string());
-  EXPECT_EQ(s.saturation_mode, "qp");
+  EXPECT_EQ(s.saturation_mode, SaturationMode::Qp);
   ASSERT_TRUE(s.saturation_N.has_value());
   EXPECT_EQ(*s.saturation_N, 20000.0);
   for (const auto& a : s.actuators) EXPECT_LE(a.peak, 20000.0 * (1 + 1e-12));
-  ASSERT_TRUE(s.extra.contains("saturation_variants"));
-  EXPECT_DOUBLE_EQ(s.extra["saturation_variants"]["qp"]["objective"].get<double>(), s.objective);
-  EXPECT_TRUE(s.extra["saturation_variants"].contains("clip"));
+  ASSERT_TRUE(s.fmpc.has_value());
+  ASSERT_TRUE(s.fmpc->saturation_variants.count(SaturationMode::Qp));
+  EXPECT_DOUBLE_EQ(s.fmpc->saturation_variants.at(SaturationMode::Qp).objective, s.objective);
+  EXPECT_TRUE(s.fmpc->saturation_variants.count(SaturationMode::Clip));
   // The baseline a controlled run reports is the uncontrolled run itself.
   for (const auto& [id, n] : s.nodes) EXPECT_DOUBLE_EQ(*n.uncontrolled_max_abs_m, base.nodes.at(id).max_abs_m);
 }
@@ -121,8 +122,8 @@ TEST(SimulateCli, InputTimingIsAnExplicitChoice) {
     const Cli r = cli("simulate " + kTower + " --actuators n4,n11,n12,n18 --input-timing " + timing + kShort +
                       " --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.output;
-    const SimulationFiles f = read_simulation(out.string());
-    EXPECT_EQ(f.result.extra["fmpc"]["input_timing"], timing);
+    const SimulationRecord f = read_simulation(out.string());
+    EXPECT_STREQ(input_timing_name(f.result.fmpc->timing), timing);
     EXPECT_EQ(f.history.inputs.row(0).cwiseAbs().maxCoeff(), 0.0);  // at rest at t = 0: nothing to correct
     EXPECT_GT(f.history.inputs.row(1).cwiseAbs().maxCoeff(), 0.0);
     objectives.push_back(f.result.objective);
@@ -137,9 +138,9 @@ TEST(SimulateCli, RestLengthActuatorsByLabel) {
   ASSERT_EQ(r.status, 0) << r.output;
   const SimulationResult s = read_simulation_result(out.string());
   ASSERT_EQ(s.actuators.size(), 3u);
-  EXPECT_EQ(s.actuators[1].kind, "member-length");
-  EXPECT_EQ(s.actuators[1].unit, "m");
-  EXPECT_EQ(s.actuators[2].kind, "cluster-length");
+  EXPECT_EQ(s.actuators[1].kind, ActuatorKind::MemberLength);
+  EXPECT_STREQ(s.actuators[1].unit(), "m");
+  EXPECT_EQ(s.actuators[2].kind, ActuatorKind::ClusterLength);
   EXPECT_GT(s.actuators[2].peak, 0.0);
 }
 

@@ -55,7 +55,7 @@ TEST(Validity, ACableAtOrBelowZeroIsSlackFromItsFirstSample) {
   const Validity v = assess_validity(model, r, kDt, node2_x(model, 0.0), nullptr);
   ASSERT_EQ(v.sign_changes.size(), 1u);
   EXPECT_EQ(v.sign_changes[0].label, "m1");
-  EXPECT_EQ(v.sign_changes[0].kind, "cable slack");
+  EXPECT_EQ(v.sign_changes[0].kind, SignChangeKind::CableSlack);
   EXPECT_EQ(v.sign_changes[0].steps, 3);
   EXPECT_DOUBLE_EQ(v.sign_changes[0].first_time_s, 3 * kDt);
   EXPECT_EQ(v.sign_verdict, Verdict::Warn);
@@ -77,7 +77,7 @@ TEST(Validity, AStrutInTensionIsNamed) {
   const Validity v = assess_validity(prism, r, kDt, none, nullptr);
   ASSERT_EQ(v.sign_changes.size(), 1u);
   EXPECT_EQ(v.sign_changes[0].label, "m2");
-  EXPECT_EQ(v.sign_changes[0].kind, "strut in tension");
+  EXPECT_EQ(v.sign_changes[0].kind, SignChangeKind::StrutInTension);
   EXPECT_EQ(v.sign_changes[0].steps, 1);
   EXPECT_DOUBLE_EQ(v.sign_changes[0].first_time_s, 7 * kDt);
 }

@@ -35,8 +35,8 @@ TEST(AfsaMoveUnits, RangeUnitsAreFractionsOfTheCandidateRange) {
   AfsaOptions slots;
   slots.visual = 3.0;
   EXPECT_EQ(in_slot_units(slots, 33).visual, 3.0);
-  EXPECT_STREQ(to_string(MoveUnits::Range), "range");
-  EXPECT_STREQ(to_string(MoveUnits::Slots), "slots");
+  EXPECT_STREQ(afsa_move_units_name(MoveUnits::Range), "range");
+  EXPECT_STREQ(afsa_move_units_name(MoveUnits::Slots), "slots");
 }
 
 // The paper's Visual 1 and Step 2 on 33 candidates are 1/32 and 2/32 of the

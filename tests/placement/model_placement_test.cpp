@@ -5,6 +5,7 @@
 #include "solver/model/model.hpp"
 #include "solver/placement/afsa.hpp"
 #include "solver/placement/placement_search.hpp"
+#include "solver/placement/search_summary.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -226,21 +227,23 @@ TEST(PlacementProblem, AfsaDefaultsFindTheExhaustiveOptimumOnTheBoxTruss) {
 
 TEST(OptimizeFile, WritesAtomicallyAndMapsSlotsToNodeIds) {
   const fs::path d = temp_dir("writer");
-  OptimizeOutput out;
-  out.model_path = "m.json";
+  SearchRecord out;
+  out.model = "m.json";
   out.model_name = "m";
-  out.candidate_labels = {"n4", "n7", "n9", "m12"};
+  out.candidates = {"n4", "n7", "n9", "m12"};
   out.actuator_count = 2;
-  out.result.method = "afsa";
-  out.result.best = {1, 3};
-  out.result.best_objective = 2.5;
-  out.result.history = {{0, 3, std::numeric_limits<double>::infinity(), {0, 1}, 0.1},
-                        {1, 5, 2.5, {1, 3}, 0.2}};
+  out.search_space = binomial(4, 2);
+  SearchResult r;
+  r.method = "afsa";
+  r.best = {1, 3};
+  r.best_objective = 2.5;
+  r.history = {{0, 3, std::numeric_limits<double>::infinity(), {0, 1}, 0.1}, {1, 5, 2.5, {1, 3}, 0.2}};
   SearchResult ex;
   ex.method = "exhaustive";
   ex.best = {0, 3};
   ex.best_objective = 2.0;
-  out.comparison.push_back(ex);
+  record_search(out, r);
+  record_comparison(out, r, {ex});
   write_optimize_file((d / "sub").string(), out);
   const nlohmann::json j = read_json(d / "sub" / "optimize.json");
   EXPECT_EQ(j["format"], "tensegrity-optimize");
@@ -250,11 +253,14 @@ TEST(OptimizeFile, WritesAtomicallyAndMapsSlotsToNodeIds) {
   EXPECT_EQ(j["history_step"], "generation");
   EXPECT_EQ(j["search_space"], 6);
   EXPECT_EQ(j["global_optimum"]["actuators"], (std::vector<std::string>{"n4", "m12"}));
-  const OptimizeRecord back = read_optimize_file((d / "sub").string());  // the one reader
-  EXPECT_EQ(back.best, (std::vector<std::string>{"n7", "m12"}));
-  EXPECT_EQ(back.exhaustive_best, (std::vector<std::string>{"n4", "m12"}));
-  EXPECT_EQ(back.candidates, out.candidate_labels);
-  EXPECT_EQ(back.best_objective, 2.5);
+  SearchRecord back = read_optimize_file((d / "sub").string());  // the one reader
+  EXPECT_EQ(back.result.best, (std::vector<std::string>{"n7", "m12"}));
+  EXPECT_EQ(back.exhaustive_best(), (std::vector<std::string>{"n4", "m12"}));
+  EXPECT_EQ(back.candidates, out.candidates);
+  EXPECT_EQ(back.result.best_objective, 2.5);
+  EXPECT_TRUE(std::isnan(back.history[0].best_objective));
+  back.history[0].best_objective = out.history[0].best_objective;
+  EXPECT_TRUE(back == out);  // every other field as written
   EXPECT_DOUBLE_EQ(j["comparison"][0]["gap_to_optimum"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(j["comparison"][0]["relative_gap"].get<double>(), 0.25);
   EXPECT_EQ(j["comparison"][0]["found_optimum"], false);

@@ -1,6 +1,6 @@
 #include "render/motion.hpp"
 #include "render/result_reader.hpp"
-#include "solver/io/case_files.hpp"
+#include "solver/control/case_record.hpp"
 #include "solver/io/result_files.hpp"
 #include "solver/mechanics/prestress_state.hpp"
 #include "tests/render/render_support.hpp"
@@ -90,7 +90,7 @@ TEST(ResultReader, ReadsWhatTheSolversWriterWrites) {
   for (size_t k = 0; k < m.elements.size(); ++k) h.element_labels.push_back("m" + std::to_string(k + 1));
   h.element_forces = Eigen::MatrixXd::Constant(4, Eigen::Index(m.elements.size()), 5.0);
   h.element_forces(3, 0) = 7.25;
-  write_simulation(dir / "case", res, h);
+  write_simulation(dir / "case", {res, h});
   ResultSeries r = read_result(dir / "case", m);
   EXPECT_EQ(r.case_label, "from write_simulation");
   EXPECT_EQ(r.rows(), 4);
@@ -115,7 +115,7 @@ TEST(ResultReader, SettledRunIsDrawnAboutTheSettledCoordinates) {
   res.case_label = "settled";
   res.time_step_s = 0.01;
   res.steps = 1;
-  res.extra["prestress"] = prestress_json(settled);
+  res.prestress = prestress_record(settled);
   TimeHistory h;
   h.t = Eigen::Vector2d(0.0, 0.01);
   for (int i : m.free_nodes()) {
@@ -131,7 +131,7 @@ TEST(ResultReader, SettledRunIsDrawnAboutTheSettledCoordinates) {
     h.element_labels.push_back(m.elements[k].clustered ? "c" + std::to_string(k - m.member_count() + 1)
                                                        : "m" + std::to_string(k + 1));
   h.element_forces = Eigen::MatrixXd::Constant(2, Eigen::Index(m.elements.size()), 5.0);
-  write_simulation(dir / "case", res, h);
+  write_simulation(dir / "case", {res, h});
 
   const ResultSeries r = read_result(dir / "case", m);
   const double scale = 3.0;

@@ -99,12 +99,11 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     // The report's control rate (from two max displacements) against the
     // one the closed loop wrote, node by node.
     const auto& unc = b->cases[b->uncontrolled_case()];
-    for (const auto& [id, n] : b->cases[k].nodes) {
-      ASSERT_FALSE(std::isnan(n.control_rate)) << id;
-      EXPECT_NEAR(n.control_rate, (unc.max_abs(id) - n.max_abs_m) / unc.max_abs(id), 1e-12) << id;
+    for (const auto& [id, n] : b->cases[k].result.nodes) {
+      ASSERT_TRUE(n.control_rate && !std::isnan(*n.control_rate)) << id;
+      EXPECT_NEAR(*n.control_rate, (unc.max_abs(id) - n.max_abs_m) / unc.max_abs(id), 1e-12) << id;
     }
-    EXPECT_FALSE(b->check.is_null());
-    EXPECT_EQ(b->check["format"], "tensegrity-check");
+    EXPECT_TRUE(b->check.has_value());
   }
   const StructureReport* tower = in.by_role(kRoleTower);
   ASSERT_NE(tower, nullptr);
@@ -112,19 +111,19 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     int o = tower->best_optimization(count);
     ASSERT_GE(o, 0) << count;
     const auto& opt = tower->optimizations[o];
-    EXPECT_EQ(static_cast<int>(opt.best.size()), count);
+    EXPECT_EQ(static_cast<int>(opt.best().size()), count);
     // The search's objective of its best placement equals the simulate run's
     // objective of the same placement (two code paths, same closed loop).
-    int run = tower->fmpc_case(opt.best);
+    int run = tower->fmpc_case(opt.best());
     ASSERT_GE(run, 0) << count;
-    EXPECT_NEAR(tower->cases[run].objective, opt.best_objective, 1e-9 * opt.best_objective);
+    EXPECT_NEAR(tower->cases[run].objective(), opt.best_objective(), 1e-9 * opt.best_objective());
   }
   // Figure 7: no AFSA result beats the certified optimum over every placement.
   bool certified = false;
   for (const auto& o : tower->optimizations)
-    if (std::isfinite(o.exhaustive_optimum)) {
+    if (std::isfinite(o.exhaustive_optimum())) {
       certified = true;
-      for (const auto& p : o.history) EXPECT_GE(p.best_objective, o.exhaustive_optimum * (1 - 1e-12));
+      for (const auto& p : o.history) EXPECT_GE(p.best_objective, o.exhaustive_optimum() * (1 - 1e-12));
     }
   EXPECT_TRUE(certified);
   EXPECT_TRUE(in.metadata["timings_s"].contains("optimize: Table 11"));
@@ -142,7 +141,8 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     const FrameSet& f = st.animations.front();
     EXPECT_GE(f.fps, 8.0 * 2.0 / (2.0 * std::numbers::pi)) << st.title;
     if (st.paper_role != kRoleTower) {
-      const double f1 = st.check["frequencies_hz"][0].get<double>();
+      ASSERT_TRUE(st.check && !st.check->frequencies_hz.empty()) << st.title;
+      const double f1 = st.check->frequencies_hz.front();
       EXPECT_GE(f.fps, 8.0 * f1) << st.title;
     }
     ASSERT_GE(f.times.size(), 2u);

@@ -54,7 +54,7 @@ TEST(PlantComparisonFile, WritesAndReadsBackAndNamesTheFileOnBadInput) {
   PlantComparisonFile f;
   f.ok = false;
   f.reason = "the settle did not converge";
-  f.runs.push_back({"nonlinear_paper", "nonlinear", "paper", {"n4", "n11"}, false, "step 12 failed"});
+  f.runs.push_back({"nonlinear_paper", PlantKind::Nonlinear, "paper", {"n4", "n11"}, false, "step 12 failed"});
   write_plant_comparison(dir.path().string(), f);
   const PlantComparisonFile g = read_plant_comparison(dir.path().string());
   EXPECT_FALSE(g.ok);

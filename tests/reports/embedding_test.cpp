@@ -139,7 +139,7 @@ TEST(View3d, HistoriesSampledAtTheFrameRateMatchTheResultFiles) {
     const double t = k / 8.0;
     for (int i = 0; i < nn; ++i) {
       const int id = model.nodes[i].id;
-      const double truth = unc.nodes.count(id) ? synthetic_u(synthetic_beam("x").amplitude.at(id), 1.0, t) : 0.0;
+      const double truth = unc.result.nodes.count(id) ? synthetic_u(synthetic_beam("x").amplitude.at(id), 1.0, t) : 0.0;
       // the frames interpolate between steps: within the curve's change over one step
       EXPECT_NEAR(disp[(k * nn + i) * 3 + 2] * ds, truth, 2e-3 + ds) << "node " << id << " t " << t;
       EXPECT_NEAR(disp[(k * nn + i) * 3 + 0] * ds, 0.0, ds);
@@ -156,25 +156,30 @@ TEST(View3d, HistoriesSampledAtTheFrameRateMatchTheResultFiles) {
 
 TEST(CaseLabels, RunsAreNamedInWords) {
   CaseResult c;
-  c.controller = "none";
+  c.result.controller = Controller::None;
   EXPECT_EQ(case_title(c), "Uncontrolled");
-  c.controller = "fmpc";
-  c.actuators = {"n28", "n31", "n32", "n33"};
+  c.result.controller = Controller::Fmpc;
+  auto set = [&](const std::vector<std::string>& labels) {
+    c.result.actuators.clear();
+    for (const auto& l : labels) c.result.actuators.push_back({l, ActuatorKind::NodalForce, {}, 0.0, 0.0});
+  };
+  set({"n28", "n31", "n32", "n33"});
   EXPECT_EQ(case_title(c), "FMPC, actuators at nodes 28, 31, 32, 33");
-  c.actuators = {"n5"};
+  set({"n5"});
   EXPECT_EQ(case_title(c), "FMPC, actuator at node 5");
-  c.actuators = {"n4", "m23", "c2"};
+  set({"n4", "m23", "c2"});
   EXPECT_EQ(case_title(c), "FMPC, actuators at node 4, member 23 and clustered cable 2");
   EXPECT_EQ(side_by_side_title({"Uncontrolled", "FMPC, actuator at node 5"}),
             "Uncontrolled (left) and FMPC, actuator at node 5 (right)");
   EXPECT_EQ(lower_first("Uncontrolled"), "uncontrolled");
   EXPECT_EQ(lower_first("FMPC, x"), "FMPC, x");
   OptimizeResult o;
-  o.method = "afsa";
+  o.result.method = SearchMethod::Afsa;
   o.actuator_count = 4;
-  o.fish = 180;
-  o.generations = 150;
-  o.seed = 1;
+  o.settings.afsa = AfsaSettings{};
+  o.settings.afsa->fish = 180;
+  o.settings.afsa->generations = 150;
+  o.settings.seed = 1;
   EXPECT_EQ(search_title(o), "AFSA, 4 actuators, 180 fish \u00d7 150 generations, seed 1");
 }
 

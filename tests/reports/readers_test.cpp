@@ -50,12 +50,12 @@ TEST(ResultReader, ReadsSummaryAndHistoryAsWritten) {
   std::string model = write_model(dir.path(), s);
   write_case(dir / "c", model, s, {"c", "fmpc 3", {3}, 0.25, 900.0});
   CaseResult c = read_case((dir / "c").string(), true);
-  EXPECT_EQ(c.label, "fmpc 3");
-  EXPECT_EQ(c.controller, "fmpc");
+  EXPECT_EQ(c.label(), "fmpc 3");
+  EXPECT_EQ(c.result.controller, Controller::Fmpc);
   EXPECT_TRUE(c.controlled());
-  EXPECT_EQ(c.actuators, std::vector<std::string>{"n3"});
-  EXPECT_DOUBLE_EQ(c.saturation_N, 900.0);
-  EXPECT_EQ(c.steps, synthetic_steps());
+  EXPECT_EQ(c.actuators(), std::vector<std::string>{"n3"});
+  EXPECT_DOUBLE_EQ(c.saturation_N(), 900.0);
+  EXPECT_EQ(c.result.steps, synthetic_steps());
   ASSERT_TRUE(c.history);
   ASSERT_EQ(c.history->rows(), synthetic_steps() + 1);
   const std::vector<double> u3 = c.node_displacement(3);
@@ -103,13 +103,13 @@ TEST(OptimizeReader, ReadsHistoryAndBest) {
   ScratchDir dir;
   write_optimize(dir / "o", "m.json", "m", 4, 30, 60, {4, 11, 12, 18}, 22.5, 22.0);
   OptimizeResult o = read_optimize((dir / "o").string());
-  EXPECT_EQ(o.method, "afsa");
+  EXPECT_EQ(o.method(), SearchMethod::Afsa);
   EXPECT_EQ(o.actuator_count, 4);
-  EXPECT_EQ(o.fish, 30);
-  EXPECT_EQ(o.generations, 60);
-  EXPECT_EQ(o.best, (std::vector<std::string>{"n4", "n11", "n12", "n18"}));
-  EXPECT_DOUBLE_EQ(o.best_objective, 22.5);
-  EXPECT_DOUBLE_EQ(o.exhaustive_optimum, 22.0);
+  EXPECT_EQ(o.fish(), 30);
+  EXPECT_EQ(o.generations(), 60);
+  EXPECT_EQ(o.best(), (std::vector<std::string>{"n4", "n11", "n12", "n18"}));
+  EXPECT_DOUBLE_EQ(o.best_objective(), 22.5);
+  EXPECT_DOUBLE_EQ(o.exhaustive_optimum(), 22.0);
   ASSERT_EQ(o.history.size(), 61u);
   EXPECT_EQ(o.history.back().step, 60);
 }
@@ -151,7 +151,7 @@ TEST(Collect, GroupsRunsByModelAndChoosesPlotDefaults) {
   EXPECT_EQ(sa.cases.size(), 3u);
   // the FMPC case with the lowest objective is the one plotted
   ASSERT_GE(sa.primary_case, 0);
-  EXPECT_EQ(sa.cases[sa.primary_case].label, "fmpc 3");
+  EXPECT_EQ(sa.cases[sa.primary_case].label(), "fmpc 3");
   EXPECT_EQ(sa.plot_nodes, (std::vector<int>{2, 3}));
   EXPECT_NE(in.structures[0].key, in.structures[1].key);
 }
@@ -165,7 +165,7 @@ TEST(Collect, ReadsAStudyWithRolesAndMetadata) {
   ASSERT_NE(in.by_role(kRoleTower), nullptr);
   const auto* beam = in.by_role(kRoleStandardBeam);
   EXPECT_EQ(beam->cases.size(), 14u);
-  EXPECT_EQ(beam->cases[beam->primary_case].actuators, (std::vector<std::string>{"n28", "n31", "n32", "n33"}));
+  EXPECT_EQ(beam->cases[beam->primary_case].actuators(), (std::vector<std::string>{"n28", "n31", "n32", "n33"}));
   EXPECT_EQ(beam->plot_nodes.size(), 8u);
   EXPECT_EQ(in.by_role(kRoleTower)->optimizations.size(), 6u);
   EXPECT_EQ(in.metadata["seeds"]["afsa"], 7);
@@ -183,19 +183,30 @@ TEST(Collect, UsesTheCheckProviderOnlyWhenNoCheckFile) {
   std::string m = write_model(dir / "s", s);
   write_case(dir / "s" / "unc", m, s, {"unc", "uncontrolled", {}, 1.0});
   int calls = 0;
+  CheckReportOptions co;
+  co.form_finding = false;
+  const CheckReport computed = check_model(load_model(m), co);
   auto provider = [&](const std::string&) {
     ++calls;
-    return nlohmann::json{{"format", "tensegrity-check"}, {"stable", true}};
+    CheckReport c = computed;
+    c.model_name = "from the provider";
+    return c;
   };
   ReportInput in = collect_report({dir.path().string()}, provider);
   EXPECT_EQ(calls, 1);
-  EXPECT_EQ(in.structures[0].check["stable"], true);
-  CheckFileOptions co;
-  co.form_finding = false;
-  nlohmann::json saved = check_json(load_model(m), co);  // as `check --json` writes it
-  saved["stable"] = false;
-  write_text(dir / "s" / "check.json", saved.dump());
+  ASSERT_TRUE(in.structures[0].check.has_value());
+  EXPECT_EQ(in.structures[0].check->model_name, "from the provider");
+  CheckReport saved = computed;  // as `check --json` writes it
+  saved.model_name = "from check.json";
+  write_check_file((dir / "s" / "check.json").string(), saved);
   in = collect_report({dir.path().string()}, provider);
   EXPECT_EQ(calls, 1);
-  EXPECT_EQ(in.structures[0].check["stable"], false);
+  EXPECT_TRUE(*in.structures[0].check == saved);
+  // A provider that fails says why, and the report goes on.
+  fs::remove(dir / "s" / "check.json");
+  in = collect_report({dir.path().string()}, [](const std::string&) -> CheckReport {
+    throw std::runtime_error("no stiffness");
+  });
+  EXPECT_FALSE(in.structures[0].check.has_value());
+  EXPECT_NE(in.structures[0].check_error.find("no stiffness"), std::string::npos);
 }

@@ -110,19 +110,21 @@ void expect_plant_comparison_consistent(const ReportInput& in, const fs::path& s
     // None of them is taken for one of the model's own runs.
     for (const auto& c : s.cases) EXPECT_EQ(c.dir.find(kPlantComparisonDir), std::string::npos) << c.dir;
     for (const std::string role : {"uncontrolled", "paper", "afsa"}) {
-      const CaseResult* lin = pc.find("linear", role);
-      const CaseResult* nl = pc.find("nonlinear", role);
+      const CaseResult* lin = pc.find(PlantKind::Linear, role);
+      const CaseResult* nl = pc.find(PlantKind::Nonlinear, role);
       if (!lin || !nl) {
         ADD_FAILURE() << s.title << " " << role << ": a run failed";
         continue;
       }
-      EXPECT_EQ(lin->result.plant, "linear");
-      EXPECT_EQ(nl->result.plant, "nonlinear");
-      EXPECT_EQ(nl->result.extra["prestress"]["mode"], "settled");
+      EXPECT_EQ(lin->result.plant, PlantKind::Linear);
+      EXPECT_EQ(nl->result.plant, PlantKind::Nonlinear);
+      ASSERT_TRUE(nl->result.prestress.has_value());
+      EXPECT_EQ(nl->result.prestress->mode, PrestressMode::Settled);
       // The nonlinear run's own linear reference is the linear run (two code paths).
-      const double lin_objective = nl->result.extra["linear_model"]["objective"].get<double>();
-      EXPECT_NEAR(lin_objective, lin->objective, 1e-9 * lin->objective) << s.title << " " << role;
-      EXPECT_TRUE(nl->result.extra["validity"].contains("linear_vs_nonlinear"));
+      ASSERT_TRUE(nl->result.nonlinear.has_value());
+      const double lin_objective = nl->result.nonlinear->linear_model_objective;
+      EXPECT_NEAR(lin_objective, lin->objective(), 1e-9 * lin->objective()) << s.title << " " << role;
+      EXPECT_TRUE(nl->result.validity && nl->result.validity->has_linear_difference);
       if (role == "uncontrolled") continue;
       // Rates from the histories against the closed loop's own (same-plant baseline).
       const int node = headline_node(s, paper());
@@ -131,7 +133,7 @@ void expect_plant_comparison_consistent(const ReportInput& in, const fs::path& s
         ASSERT_NE(unc, nullptr);
         const ControlRates r = case_rates(*unc, *c, node, s.model.load_hz);
         EXPECT_NEAR(r.peak_pct, 100.0 * *c->result.nodes.at(node).control_rate, 1e-9) << s.title << " " << c->dir;
-        EXPECT_DOUBLE_EQ(c->result.extra["uncontrolled"]["objective"].get<double>(), unc->objective);
+        EXPECT_DOUBLE_EQ(*c->result.uncontrolled_objective, unc->objective());
       }
     }
   }
