@@ -8,6 +8,7 @@
 // and optimize files, renderer, report builder), never through the CLI. Every
 // run is written as the files `tensegrity simulate` / `optimize` write, plus
 // study.json, so that `tensegrity report out/paper --model models` rebuilds the same report.
+#include "app/build_info.hpp"
 #include "app/command.hpp"
 #include "app/option_checks.hpp"
 #include "app/options.hpp"
@@ -46,6 +47,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -58,6 +60,18 @@
 namespace fs = std::filesystem;
 
 namespace tensegrity::app {
+
+namespace {
+// "2026-12-21T17:05:38Z".
+std::string utc_now_iso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+}  // namespace
 namespace {
 
 using namespace tensegrity::placement;
@@ -340,6 +354,31 @@ SearchSettings afsa_search_settings(const AfsaOptions& a, double setup_s, const 
   return s;
 }
 
+// Baselines at an AFSA search's budget: uniform random placements and
+// greedy-swap (greedy, then one-in-one-out swaps), each allowed as many
+// distinct placements as the search evaluated, on the search's own store of
+// objectives (so a placement computed once is not computed again).
+std::vector<SearchResult> budget_baselines(int n, int count, EvaluationCache& shared, const SearchResult& afsa,
+                                           const AfsaOptions& a) {
+  std::vector<SearchResult> out;
+  const long budget = std::min<long>(afsa.evaluations, static_cast<long>(binomial(n, count)));
+  RandomOptions r;
+  r.evaluations = budget;
+  r.seed = a.seed;
+  r.threads = a.threads;
+  EvaluationCache random_cache([&shared](const Placement& x) { return shared(x); });
+  out.push_back(random_search(n, count, random_cache, r));
+  if (budget >= greedy_cost(n, count)) {
+    GreedySwapOptions g;
+    g.evaluations = budget;
+    g.seed = a.seed;
+    g.threads = a.threads;
+    EvaluationCache swap_cache([&shared](const Placement& x) { return shared(x); });
+    out.push_back(greedy_swap_search(n, count, swap_cache, g));
+  }
+  return out;
+}
+
 // The beams' AFSA-best 4-actuator placement (the paper searched only the
 // tower; the "linear model vs the structure" part needs one per structure):
 // AFSA with the paper's smallest setting (30 fish x 30 generations, Table 10)
@@ -347,13 +386,15 @@ SearchSettings afsa_search_settings(const AfsaOptions& a, double setup_s, const 
 // writes it (afsa_4/), and its FMPC run.
 void search_beam(Structure& s, const AfsaOptions& a, const Log& log) {
   PlacementProblem problem(s.model(), PlacementObjectiveSpec{});
-  EvaluationCache cache([&problem](const Placement& x) { return problem(x); });
+  EvaluationCache shared([&problem](const Placement& x) { return problem(x); });
+  EvaluationCache cache([&shared](const Placement& x) { return shared(x); });
   const int count = 4;
   SearchRecord out = search_description(problem, s.model_path, s.model().name, count);
   const SearchResult result = afsa_search(problem.candidate_count(), count, cache, a, Progress{});
   out.settings = afsa_search_settings(a, 0.0, s.model());
   out.settings.store_placements_before = 0;
   record_search(out, result);
+  record_comparison(out, result, budget_baselines(problem.candidate_count(), count, shared, result, a));
   const std::vector<std::string> best = problem.labels(result.best);
   record_runs(out, problem, result.best);
   write_optimize_file((s.dir / "afsa_4").string(), out);
@@ -424,6 +465,7 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
       ProgressReporter bar("paper exhaustive " + std::to_string(count) + " actuators", "placements", log.quiet());
       certificate.push_back(exhaustive_search(n, count, ecache, e,
                                               [&bar](long d, long t, double b) { bar(d, t, b); }));
+      for (SearchResult& b : budget_baselines(n, count, shared, result, a)) certificate.push_back(std::move(b));
     }
     record_search(out, result);
     record_comparison(out, result, certificate);
@@ -727,8 +769,16 @@ int run_paper(const PaperOptions& given) {
   for (const Structure* s : structures) study.structures.push_back({s->key, s->role, s->primary, s->plot_nodes});
   nlohmann::json& meta = study.metadata;
   meta["version"] = TENSEGRITY_VERSION;
-  meta["command"] = std::string("tensegrity paper --out ") + given.out + (o.quick ? " --quick" : "") +
-                    (given.models_dir != "models" ? " --models " + given.models_dir : "");
+  // What a reader needs to repeat the study (the report's reproducibility block).
+  meta["command"] = command_line().empty() ? std::string("tensegrity paper --out ") + given.out +
+                                                 (o.quick ? " --quick" : "") +
+                                                 (given.models_dir != "models" ? " --models " + given.models_dir : "")
+                                           : command_line();
+  meta["build"] = build_info_json();
+  meta["date"] = utc_now_iso8601();
+  for (const Structure* s : structures)
+    meta["models"][s->key] = {{"file", s->model_path},
+                              {"sha256", reports::sha256_hex(reports::read_text_file(s->model_path))}};
   nlohmann::json per = nlohmann::json::object();
   for (const Structure* s : structures) {
     const ProblemOptions& po = s->problem->options();

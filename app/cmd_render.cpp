@@ -207,7 +207,8 @@ RegisterCommand reg(
           ->capture_default_str();
       sub.add_option("--gl", o->gl, "OpenGL context: auto | osmesa | egl")->capture_default_str();
       sub.add_option("--video", j.video_path, "Also write an MP4 (needs ffmpeg)");
-      sub.add_option("--png-level", j.png.compression_level, "PNG zlib level 0-9")
+      sub.add_option("--png-level", j.png.compression_level,
+                     "PNG deflate level 0-9 (ISA-L igzip: 0 fastest to 3 smallest; 4-9 act as 3)")
           ->check(CLI::Range(0, 9))
           ->capture_default_str();
       sub.add_option("--mode", o->mode,

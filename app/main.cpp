@@ -1,4 +1,5 @@
 // The tensegrity CLI: a thin dispatcher over the commands in app/cmd_*.cpp.
+#include "app/build_info.hpp"
 #include "app/command.hpp"
 #include "solver/model/input_file.hpp"
 #include "solver/model/model.hpp"
@@ -46,6 +47,7 @@ std::pair<std::string, std::string> located_parse_error(const std::string& what)
 
 int main(int argc, char** argv) {
   using namespace tensegrity::app;
+  set_command_line(argc, argv);  // recorded by the paper study (app/build_info.hpp)
   tensegrity::remember_inputs(true);  // no output of a command replaces one of its inputs
   CLI::App cli{"tensegrity: fast model predictive control of standard and clustered tensegrity structures"};
   cli.set_version_flag("--version", std::string("tensegrity ") + TENSEGRITY_VERSION);

@@ -1,5 +1,7 @@
 #include "reports/charts.hpp"
 
+#include <algorithm>
+
 #include "reports/case_labels.hpp"
 
 #include <cmath>
@@ -90,23 +92,101 @@ ChartSpec actuator_force_chart(const std::string& id, const CaseResult& r, const
   return c;
 }
 
-ChartSpec convergence_chart(const std::string& id, const OptimizeResult& o,
+std::vector<std::vector<const OptimizeResult*>> seed_groups(const std::vector<OptimizeResult>& runs) {
+  auto key = [](const OptimizeResult& o) {
+    SearchSettings k = o.settings;
+    k.seed.reset();
+    k.threads = 1;
+    k.plant_setup_s = 0.0;
+    k.store_placements_before.reset();
+    return k;
+  };
+  std::vector<std::vector<const OptimizeResult*>> groups;
+  for (const auto& o : runs) {
+    bool placed = false;
+    for (auto& g : groups) {
+      const OptimizeResult& f = *g.front();
+      if (f.method() == o.method() && f.actuator_count == o.actuator_count && f.objective == o.objective &&
+          f.candidates == o.candidates && key(f) == key(o)) {
+        g.push_back(&o);
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) groups.push_back({&o});
+  }
+  return groups;
+}
+
+namespace {
+
+// The best objective a search had found by `step`: its last history point at
+// or before it (NaN before the first).
+double best_by_step(const OptimizeResult& o, double step) {
+  double v = kNaN;
+  for (const auto& p : o.history) {
+    if (static_cast<double>(p.step) > step) break;
+    v = p.best_objective;
+  }
+  return v;
+}
+
+double median_of(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+ChartSpec convergence_chart(const std::string& id, const std::vector<const OptimizeResult*>& seeds,
                             double exhaustive_optimum) {
   ChartSpec c;
   c.id = id;
-  c.title = search_title(o);
-  c.x_label = o.afsa() ? "generation" : "step";
+  const OptimizeResult& first = *seeds.front();
+  c.title = search_title(first);
+  if (seeds.size() > 1) {
+    const size_t cut = c.title.rfind(", seed ");
+    if (cut != std::string::npos) c.title.erase(cut);
+    c.title += ", " + std::to_string(seeds.size()) + " seeds";
+  }
+  c.x_label = first.afsa() ? "generation" : "step";
   c.y_label = "best objective, eq. 40 (m)";
   c.x_integer = true;
-  Series best{"best so far", {}, "step", ""};
-  for (const auto& p : o.history) {
-    c.x.push_back(static_cast<double>(p.step));
-    best.values.push_back(p.best_objective);
+  std::vector<double> steps;
+  for (const OptimizeResult* o : seeds)
+    for (const auto& p : o->history) steps.push_back(static_cast<double>(p.step));
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  c.x = steps;
+  if (seeds.size() == 1) {
+    Series best{"best so far", {}, "step", ""};
+    for (double x : steps) best.values.push_back(best_by_step(first, x));
+    c.series.push_back(std::move(best));
+  } else {
+    Series med{"median over seeds", {}, "step", ""}, lo{"lowest seed", {}, "dashed", ""},
+        hi{"highest seed", {}, "dashed", ""};
+    for (double x : steps) {
+      std::vector<double> v;
+      for (const OptimizeResult* o : seeds) v.push_back(best_by_step(*o, x));
+      med.values.push_back(median_of(v));
+      double mn = kNaN, mx = kNaN;
+      for (double y : v)
+        if (std::isfinite(y)) {
+          mn = std::isnan(mn) ? y : std::min(mn, y);
+          mx = std::isnan(mx) ? y : std::max(mx, y);
+        }
+      lo.values.push_back(mn);
+      hi.values.push_back(mx);
+    }
+    c.series.push_back(std::move(med));
+    c.series.push_back(std::move(lo));
+    c.series.push_back(std::move(hi));
   }
-  c.series.push_back(std::move(best));
   if (std::isfinite(exhaustive_optimum) && !c.x.empty())
-    c.series.push_back({"exhaustive optimum", std::vector<double>(c.x.size(), exhaustive_optimum),
-                        "dashed", "#b00"});
+    c.series.push_back({"exhaustive optimum", std::vector<double>(c.x.size(), exhaustive_optimum), "dashed", "#b00"});
   return c;
 }
 

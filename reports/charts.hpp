@@ -39,9 +39,14 @@ ChartSpec displacement_chart(const std::string& id, int node,
 // at +/- the limit. Empty series when the case has no history.
 ChartSpec actuator_force_chart(const std::string& id, const CaseResult& c, const std::string& sync);
 
-// Best objective per generation (the shape of the paper's Figure 7), with
-// the exhaustive optimum as a flat line when known.
-ChartSpec convergence_chart(const std::string& id, const OptimizeResult& o,
+// The searches of one structure that differ only by their seed (same
+// method, count, objective and settings), grouped in first-seen order.
+std::vector<std::vector<const OptimizeResult*>> seed_groups(const std::vector<OptimizeResult>& runs);
+
+// Best objective found by generation (the shape of the paper's Figure 7): one
+// search's best so far, or over several seeds the median with the lowest and
+// highest beside it; the exhaustive optimum as a flat line when known.
+ChartSpec convergence_chart(const std::string& id, const std::vector<const OptimizeResult*>& seeds,
                             double exhaustive_optimum);
 
 double round_display(double v);  // 6 significant digits

@@ -3,6 +3,7 @@
 #include <openssl/evp.h>
 #include "solver/io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +77,26 @@ std::string sha256_base64(std::string_view bytes) {
   return base64(std::string_view(reinterpret_cast<const char*>(digest), length));
 }
 
+namespace {
+std::string sha256_raw(std::string_view bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1)
+    throw std::runtime_error("SHA-256 failed (OpenSSL EVP_Digest)");
+  return std::string(reinterpret_cast<const char*>(digest), length);
+}
+}  // namespace
+
+std::string sha256_hex(std::string_view bytes) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : sha256_raw(bytes)) {
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  }
+  return out;
+}
+
 void append_item(std::string& list, std::string_view separator, std::string_view item) {
   if (!list.empty()) list.append(separator);
   list.append(item);
@@ -97,6 +118,16 @@ std::string fixed(double value, int decimals) {
   std::string s = buf;
   if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // no "-0.00"
   return s;
+}
+
+std::string significant(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  if (value == 0.0) return "0";
+  int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
+  // 9.9996 at 3 digits rounds to 10.0, not 10.00: the magnitude after rounding.
+  const double scale = std::pow(10.0, digits - 1 - magnitude);
+  if (std::abs(std::round(value * scale) / scale) >= std::pow(10.0, magnitude + 1)) ++magnitude;
+  return fixed(value, std::max(0, digits - 1 - magnitude));
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

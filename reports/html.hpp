@@ -28,8 +28,15 @@ std::string base64(std::string_view bytes);
 // source expression 'sha256-...' takes for an inline script or style.
 std::string sha256_base64(std::string_view bytes);
 
+// SHA-256 of `bytes` as 64 lower-case hex digits (sha256sum's form).
+std::string sha256_hex(std::string_view bytes);
+
 // Fixed decimals ("-" for NaN/inf, which the report shows as "not available").
 std::string fixed(double value, int decimals);
+
+// `digits` significant digits in fixed notation ("228", "0.314", "19487":
+// whole numbers keep every digit), "-" for NaN/inf.
+std::string significant(double value, int digits);
 
 // Appends `item` to `list`, with `separator` before it unless `list` is empty.
 void append_item(std::string& list, std::string_view separator, std::string_view item);

@@ -187,6 +187,13 @@ long evaluations_to_convergence(const OptimizeResult& o) {
   return o.evaluations();
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 // "16" for one value, "16 (12-20)" as median (range) for several.
 std::string median_range(std::vector<double> v, int decimals) {
   if (v.empty()) return "-";
@@ -218,27 +225,41 @@ HtmlTable table10(const ReportInput& in, const PaperTables& paper) {
   t.id = "table-10-data";
   t.caption = "Table 10: AFSA runs for 4 actuators on the tower: convergence, evaluations and objective (eq. 40), "
               "over every seed run";
-  t.head.push_back({th("Fish N", 1, 2), th("Iterations", 1, 2), th("Convergence iteration", 2),
-                    th("Evaluations to convergence", 1, 2), th("Total time", 2), th("Objective (m)", 3),
-                    th("Seeds reaching the certified optimum", 1, 2), th("Our best placement(s)", 1, 2)});
-  t.head.push_back({th("paper"), th("ours"), th("paper (min)"), th("ours (s)"), th("paper"), th("ours"),
-                    th("\u0394")});
   const StructureReport* tower = in.by_role(kRoleTower);
   const double optimum = tower ? certified_optimum(*tower, 4) : kNaN;
   const auto& csv = paper.table10;
-  int missing = 0, cached = 0, seeds = 0;
+  // The searches of each of the paper's cases, one per seed.
+  std::vector<std::vector<const OptimizeResult*>> cases(csv.rows.size());
+  bool any_timed = false;  // a wall time that measures closed-loop runs (not a store's lookups)
   for (size_t r = 0; r < csv.rows.size(); ++r) {
     const int fish = static_cast<int>(csv.number(r, "fish"));
     const int gens = static_cast<int>(csv.number(r, "total_iterations"));
-    std::vector<const OptimizeResult*> runs;
     if (tower)
       for (const auto& run : tower->optimizations)
-        if (run.afsa() && run.actuator_count == 4 && run.fish() == fish && run.generations() == gens)
-          runs.push_back(&run);
+        if (run.afsa() && run.actuator_count == 4 && run.fish() == fish && run.generations() == gens) {
+          cases[r].push_back(&run);
+          any_timed = any_timed || run.store_before() == 0;
+        }
+  }
+  std::vector<Cell> head{th("Fish N", 1, 2), th("Iterations", 1, 2), th("Convergence iteration", 2),
+                         th("Evaluations to convergence", 1, 2)};
+  head.push_back(any_timed ? th("Total time", 2) : th("Total time, paper (min)", 1, 2));
+  for (Cell c : {th("Objective (m)", 3), th("Our best over the seeds (m)", 1, 2),
+                 th("Seeds reaching the certified optimum", 1, 2), th("Our best placement(s)", 1, 2)})
+    head.push_back(std::move(c));
+  t.head.push_back(std::move(head));
+  t.head.push_back({th("paper"), th("ours")});
+  if (any_timed) {
+    t.head[1].push_back(th("paper (min)"));
+    t.head[1].push_back(th("ours (s)"));
+  }
+  for (Cell c : {th("paper"), th("ours, median"), th("\u0394")}) t.head[1].push_back(std::move(c));
+  int missing = 0, cached = 0, seeds = 0;
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    const auto& runs = cases[r];
     if (runs.empty()) ++missing;
     seeds = std::max(seeds, static_cast<int>(runs.size()));
-    std::vector<double> conv, evals, times;
-    double best = kNaN;
+    std::vector<double> conv, evals, times, objectives;
     int reached = 0;
     bool any_cached = false;
     std::set<std::string> placements;
@@ -246,24 +267,27 @@ HtmlTable table10(const ReportInput& in, const PaperTables& paper) {
       conv.push_back(static_cast<double>(o->result.convergence_step));
       evals.push_back(static_cast<double>(evaluations_to_convergence(*o)));
       times.push_back(o->result.wall_time_s);
+      objectives.push_back(o->best_objective());
       any_cached = any_cached || o->store_before() > 0;
-      if (std::isnan(best) || o->best_objective() < best) best = o->best_objective();
       if (reaches(o->best_objective(), optimum)) ++reached;
       placements.insert(nodes_text(o->best()));
     }
     if (any_cached) ++cached;
     std::string sets;
     for (const auto& p : placements) append_item(sets, "; ", p);
-    std::vector<Cell> row{td(std::to_string(fish), "num"), td(std::to_string(gens), "num"),
+    std::vector<Cell> row{td(std::to_string(static_cast<int>(csv.number(r, "fish"))), "num"),
+                          td(std::to_string(static_cast<int>(csv.number(r, "total_iterations"))), "num"),
                           td(fixed(csv.number(r, "convergence_iteration"), 0), "num paper"),
                           td(median_range(conv, 0), "num ours"), td(median_range(evals, 0), "num ours"),
-                          td(fixed(csv.number(r, "total_time_min"), 0), "num paper"),
-                          td(runs.empty() ? "-" : (any_cached ? "from a store" : median_range(times, 2)), "num ours")};
-    triple(row, csv.number(r, "objective"), best, 4);
-    row.push_back(td(runs.empty() || !std::isfinite(optimum)
-                         ? "-"
-                         : std::to_string(reached) + " of " + std::to_string(runs.size()),
-                     "num"));
+                          td(fixed(csv.number(r, "total_time_min"), 0), "num paper")};
+    if (any_timed) row.push_back(td(runs.empty() ? "-" : (any_cached ? "from a store" : median_range(times, 2)), "num ours"));
+    triple(row, csv.number(r, "objective"), median_of(objectives), 4);
+    row.push_back(td(objectives.empty() ? "-" : fixed(*std::min_element(objectives.begin(), objectives.end()), 4), "num ours"));
+    std::string rate = "-";
+    if (!runs.empty() && std::isfinite(optimum))
+      rate = std::to_string(reached) + " of " + std::to_string(runs.size()) + " (" +
+             fixed(100.0 * reached / static_cast<double>(runs.size()), 0) + " %)";
+    row.push_back(td(rate, "num"));
     row.push_back(td(runs.empty() ? "-" : sets));
     t.body.push_back(std::move(row));
   }
@@ -272,7 +296,11 @@ HtmlTable table10(const ReportInput& in, const PaperTables& paper) {
   t.notes.push_back("Ours: median (range) over the seeds run for each case (up to " + std::to_string(seeds) +
                     "); evaluations = distinct placements the search asked for, the hardware-independent cost. The "
                     "paper's minutes are from other hardware and another model, so no speed-up is given.");
-  if (cached > 0)
+  if (!any_timed && cached > 0)
+    t.notes.push_back("Every case ran on a store of objectives computed by earlier searches (the certification of "
+                      "Figure 7 computes every placement), so our wall times measure only the search's bookkeeping "
+                      "and are not shown.");
+  else if (cached > 0)
     t.notes.push_back(std::to_string(cached) + " case(s) ran on a store of objectives computed by earlier searches "
                       "(the certification of Figure 7 computes every placement): their wall times measure only the "
                       "search's bookkeeping, not closed-loop runs, and are shown as \"from a store\".");

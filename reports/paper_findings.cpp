@@ -223,7 +223,52 @@ Finding similar_layers(const StructureReport* tower, const PaperTables& paper) {
   return f;
 }
 
+// Peak control rate of `node` on the nonlinear structure under the
+// comparison's "paper" case, when that case has `set` (NaN otherwise).
+double structure_rate_of(const StructureReport* s, const Set& set, int node) {
+  if (!s || !s->plant_comparison || !s->plant_comparison->file.ok) return kNaN;
+  const PlantComparison& pc = *s->plant_comparison;
+  const CaseResult *u = pc.find(PlantKind::Nonlinear, "uncontrolled"), *c = pc.find(PlantKind::Nonlinear, "paper");
+  if (!u || !c) return kNaN;
+  Set a = label_nodes(c->actuators()), b = set;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b ? control_rate_pct(u->max_abs(node), c->max_abs(node)) : kNaN;
+}
+
+Finding clustered_beats_standard_on_structure(const Beams& b, const PaperTables& paper) {
+  Finding f = finding(1, "Clustered beats standard for the same actuators (\"for most cases\")",
+                      "clustered has the higher control rate at most Table 4 nodes, actuators " +
+                          format_node_list(table4_actuators()) + ", on the structure");
+  for (size_t r = 0; r < paper.table4.rows.size(); ++r) {
+    const int node = static_cast<int>(paper.table4.number(r, "node"));
+    const double rs = structure_rate_of(b.s[0], table4_actuators(), node),
+                 rc = structure_rate_of(b.s[1], table4_actuators(), node);
+    if (!std::isfinite(rs) || !std::isfinite(rc)) continue;
+    ++f.compared;
+    if (rc > rs) ++f.supporting;
+    append_item(f.evidence, "; ", "node " + std::to_string(node) + " standard " + pct(rs) + ", clustered " + pct(rc));
+  }
+  f.verdict = verdict_of(f.supporting, f.compared, true);
+  return f;
+}
+
 }  // namespace
+
+std::vector<Finding> paper_findings_on_structure(const ReportInput& in, const PaperTables& paper) {
+  const Beams b{{in.by_role(kRoleStandardBeam), in.by_role(kRoleClusteredBeam)}};
+  std::vector<Finding> out = paper_findings(in, paper);
+  for (Finding& f : out) {
+    f.verdict = FindingVerdict::NotComputed;
+    f.supporting = f.compared = 0;
+    f.evidence = "the structure was run only with the paper's and the AFSA-best placements, which this finding "
+                 "does not compare";
+  }
+  Finding f1 = clustered_beats_standard_on_structure(b, paper);
+  if (f1.compared > 0) out[0] = f1;
+  else out[0].evidence = "no runs of both beams on the structure";
+  return out;
+}
 
 std::vector<Finding> paper_findings(const ReportInput& in, const PaperTables& paper) {
   const Beams b{{in.by_role(kRoleStandardBeam), in.by_role(kRoleClusteredBeam)}};

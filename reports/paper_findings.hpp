@@ -35,6 +35,12 @@ inline constexpr double kAlikePoints = 1.0;
 // "Similar" in finding 6: the spread of one policy's rates over the layers.
 inline constexpr double kSimilarSpreadPoints = 5.0;
 
+// On the linear model: the runs on the model's prestress.
 std::vector<Finding> paper_findings(const ReportInput& in, const PaperTables& paper);
+// The same findings on the structure (the nonlinear plant from the settled
+// prestress, "linear model vs the structure"), in the same order: those its
+// runs can test (finding 1: both beams under Table 4's actuators at Table
+// 4's nodes), the others NotComputed saying why.
+std::vector<Finding> paper_findings_on_structure(const ReportInput& in, const PaperTables& paper);
 
 }  // namespace tensegrity::reports

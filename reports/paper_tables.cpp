@@ -1,6 +1,9 @@
 #include "reports/paper_tables.hpp"
 
+#include "reports/case_labels.hpp"
 #include "reports/html.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -108,8 +111,38 @@ std::string format_actuators(const std::vector<std::string>& labels) {
   return s;
 }
 
+std::string PaperCitation::text() const {
+  std::string s = "\u201c" + title + "\u201d";
+  std::string details;
+  if (!kind.empty()) append_item(details, "; ", kind);
+  if (!authors.empty()) append_item(details, "; ", list_in_words(authors));
+  std::string where = venue;
+  if (year > 0) append_item(where, ", ", std::to_string(year));
+  if (!where.empty()) append_item(details, "; ", where);
+  return details.empty() ? s : s + " (" + details + ")";
+}
+
+namespace {
+PaperCitation read_citation(const std::string& path) {
+  PaperCitation c;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(read_text_file(path));
+    c.title = j.at("title").get<std::string>();
+    c.kind = j.value("kind", std::string());
+    c.authors = j.value("authors", std::vector<std::string>());
+    c.venue = j.value("venue", std::string());
+    if (j.contains("year") && j["year"].is_number_integer()) c.year = j["year"].get<int>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (c.title.empty()) throw std::runtime_error(path + ": title: empty");
+  return c;
+}
+}  // namespace
+
 PaperTables load_paper_tables(const std::string& dir) {
   PaperTables p;
+  p.citation = read_citation(dir + "/paper.json");
   p.table4 = read_csv(dir + "/table4_beam_max_displacement.csv");
   p.table5 = read_csv(dir + "/table5_beam_node33_policies.csv");
   p.table8 = read_csv(dir + "/table8_tower_layers.csv");

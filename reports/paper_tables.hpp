@@ -27,7 +27,19 @@ std::vector<std::string> node_labels(const std::vector<int>& nodes);
 std::vector<int> label_nodes(const std::vector<std::string>& labels);
 std::string format_actuators(const std::vector<std::string>& labels);
 
+// The paper itself (assets/paper-tables/paper.json): what the report cites.
+// Authors, venue and year stay empty until the file gives them.
+struct PaperCitation {
+  std::string title, kind;
+  std::vector<std::string> authors;
+  std::string venue;
+  int year = 0;
+  // "“Title” (Research Article; A, B and C; Venue, 2021)", with what is known.
+  std::string text() const;
+};
+
 struct PaperTables {
+  PaperCitation citation;
   CsvTable table4;   // beam max displacement per node
   CsvTable table5;   // node 33 under actuator policies
   CsvTable table8;   // tower layers
@@ -35,7 +47,8 @@ struct PaperTables {
   CsvTable table11;  // tower actuator count
   CsvTable figure8;  // tower AFSA stages: best placement per generation, plotted node
 };
-// `dir` is assets/paper-tables of the source tree.
+// `dir` is assets/paper-tables of the source tree; throws naming a file that
+// is missing or malformed.
 PaperTables load_paper_tables(const std::string& dir);
 
 }  // namespace tensegrity::reports

@@ -13,6 +13,9 @@
 #include "reports/paper_comparison.hpp"
 #include "reports/paper_figures.hpp"
 #include "reports/paper_findings.hpp"
+#include "reports/paper_glossary.hpp"
+#include "reports/paper_verdict.hpp"
+#include "reports/placement_baselines.hpp"
 #include "reports/plant_comparison_table.hpp"
 #include "reports/reconstruction_gap.hpp"
 #include "reports/player_frames.hpp"
@@ -22,7 +25,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -92,12 +98,16 @@ namespace {
 
 std::string nodes_text(const std::vector<std::string>& labels) { return format_actuators(labels); }
 
+// 4 significant digits; very small or large magnitudes in exponent form.
 std::string number_text(double v) {
   if (!std::isfinite(v)) return "-";
-  std::ostringstream ss;
-  ss.precision(6);
-  ss << v;
-  return ss.str();
+  const double a = std::abs(v);
+  if (a != 0.0 && (a < 1e-3 || a >= 1e7)) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3e", v);
+    return buf;
+  }
+  return significant(v, 4);
 }
 
 // Free-form JSON (provenance, check results, parameters) as nested lists.
@@ -126,6 +136,9 @@ std::string json_html(const nlohmann::json& j) {
   return s + "</dl>";
 }
 
+// Natural frequencies listed per prestress state.
+constexpr int kStateModes = 6;
+
 class Page {
  public:
   Page(const ReportInput& in, const ReportAssets& assets, const BuildOptions& options)
@@ -137,11 +150,12 @@ class Page {
 
   BuiltReport build() {
     std::string body;
-    body += "<main>\n";
+    body += "<main id=\"main\">\n";
     body += summary();
-    for (const auto& s : in_.structures) body += structure(s);
     if (has_paper_roles()) body += paper_tables();
+    for (const auto& s : in_.structures) body += structure(s);
     body += metadata();
+    if (has_paper_roles()) body += glossary();
     body += "</main>\n";
     body = header() + nav() + body;
 
@@ -243,7 +257,7 @@ class Page {
 
   std::string header() const {
     std::string version = in_.metadata.value("version", std::string());
-    return "<header><h1>" + escape_html(in_.title) + "</h1><p class=\"sub\">Fast model predictive control (FMPC) of "
+    return "<a class=\"skip-link\" href=\"#main\">Skip to the report</a><header><h1>" + escape_html(in_.title) + "</h1><p class=\"sub\">Fast model predictive control (FMPC) of "
            "standard and clustered tensegrities with actuators placed by an artificial fish swarm algorithm (AFSA)" +
            (version.empty() ? std::string() : " &middot; tensegrity " + escape_html(version)) + "</p></header>\n";
   }
@@ -272,7 +286,8 @@ class Page {
   // Verdict first: per structure the paper's headline numbers beside ours,
   // the paper's findings checked on our runs, the validity of the runs.
   std::string summary() {
-    std::string s = section_open("summary", "Summary", 1);
+    std::string s = section_open("summary", has_paper_roles() ? "Verdict" : "Summary", 1);
+    if (has_paper_roles()) s += verdict_html();
     HtmlTable t;
     t.id = "summary-table";
     t.head.push_back({th("Structure"), th("Case"), th("Quantity"), th("paper"), th("ours"), th("\u0394")});
@@ -292,21 +307,74 @@ class Page {
                       "state = max |u| over the last " + std::to_string(kSteadyLoadPeriods) +
                       " load periods, RMS = root mean square over the run. Our structures are reconstructions "
                       "(see each model's provenance).");
-    s += t.to_html();
-    if (has_paper_roles()) s += findings_html();
-    s += validity_html();
+    // With a verdict in words above, the tables it rests on open on demand.
+    const bool verdict = has_paper_roles();
+    s += (verdict ? collapsed("Show the headline numbers as a table") + t.to_html() + "</details>" : t.to_html());
+    if (verdict) s += findings_html();
+    s += verdict ? collapsed("Show the validity checks of every run") + validity_html() + "</details>" : validity_html();
     return s + "</section>\n";
   }
 
+  // The verdict in sentences (paper_verdict.hpp): per structure its headline
+  // node and case, one line per comparison on each plant.
+  std::string verdict_html() {
+    const PaperVerdict v = paper_verdict(in_, assets_.paper, gaps());
+    auto lines = [](const std::vector<VerdictLine>& ls) {
+      std::string s = "<ul class=\"verdict-lines\">";
+      for (const auto& l : ls) {
+        const std::string o = outcome_text(l.outcome);
+        const std::string cls = l.outcome == Outcome::Reproduces ? "pass"
+                                : l.outcome == Outcome::DoesNotReproduce ? "warn" : "";
+        s += "<li data-topic=\"" + escape_html(l.topic) + "\" data-outcome=\"" + escape_html(o) + "\">" +
+             (l.outcome == Outcome::Note ? std::string() : "<span class=\"verdict " + cls + "\">" + escape_html(o) + "</span> ") +
+             escape_html(l.sentence) + "</li>";
+      }
+      return s + "</ul>";
+    };
+    std::string s = "<p class=\"citation\" id=\"citation\">" + escape_html(v.citation) + "</p>";
+    for (const auto& sv : v.structures) {
+      s += "<div class=\"verdict-structure\" data-structure=\"" + escape_html(sv.role) + "\"><h3>" +
+           escape_html(sv.title) + ": node " + std::to_string(sv.node) + ", " + escape_html(lower_first(sv.headline_case)) +
+           "</h3><p class=\"plant\">On the linear model (the model's prestress, as in the paper's tables)</p>" +
+           lines(sv.linear) + "<p class=\"plant\">On the structure (geometrically nonlinear, from the settled prestress)</p>" +
+           lines(sv.structure) + "</div>";
+    }
+    s += "<h3>Across the structures</h3>" + lines(v.overall);
+    s += "<p class=\"note\">Criteria: an uncontrolled peak reproduces within " +
+         fixed(100.0 * kPeakAgreementRelative, 0) + " % of the paper's, a control rate within " +
+         fixed(kRateAgreementPoints, 0) + " percentage points, a placement within " +
+         fixed(100.0 * kPlacementAgreementRelative, 0) + " % of the best eq. 40 objective. The paper's tables follow.</p>";
+    return s;
+  }
+
+  const std::vector<ReconstructionGap>& gaps() {
+    if (!gaps_) gaps_ = reconstruction_gaps(in_, assets_.paper);
+    return *gaps_;
+  }
+
+  // Each of the paper's findings on the linear model and on the structure.
   std::string findings_html() {
-    std::string s = "<h3 id=\"findings\">The paper's findings on our model</h3><ol class=\"findings\">";
-    for (const Finding& f : paper_findings(in_, assets_.paper)) {
+    std::string s = "<h3 id=\"findings\">The paper's findings, on the linear model and on the structure</h3>"
+                    "<ol class=\"findings\">";
+    const std::vector<Finding> linear = paper_findings(in_, assets_.paper);
+    const std::vector<Finding> structure = paper_findings_on_structure(in_, assets_.paper);
+    auto part = [](const char* where, const Finding& f) {
       const std::string v = finding_verdict_text(f.verdict);
-      const std::string cls = f.verdict == FindingVerdict::Holds ? "pass" : (f.verdict == FindingVerdict::NotComputed ? "" : "warn");
-      s += "<li data-finding=\"" + std::to_string(f.number) + "\"><strong>" + escape_html(f.claim) +
-           "</strong>: <span class=\"verdict " + cls + "\" data-verdict=\"" + escape_html(v) + "\">" + escape_html(v) +
-           "</span> (" + std::to_string(f.supporting) + " of " + std::to_string(f.compared) + "; criterion: " +
-           escape_html(f.criterion) + "). " + escape_html(f.evidence) + ".</li>";
+      const std::string cls =
+          f.verdict == FindingVerdict::Holds ? "pass" : (f.verdict == FindingVerdict::NotComputed ? "" : "warn");
+      std::string s = "<p class=\"finding-part\" data-plant=\"" + std::string(where) + "\">" + where +
+                      ": <span class=\"verdict " + cls + "\" data-verdict=\"" + escape_html(v) + "\">" +
+                      escape_html(v) + "</span>";
+      if (f.verdict != FindingVerdict::NotComputed)
+        s += " (" + std::to_string(f.supporting) + " of " + std::to_string(f.compared) + "; criterion: " +
+             escape_html(f.criterion) + ")";
+      return s + ". " + escape_html(f.evidence) + ".</p>";
+    };
+    for (size_t k = 0; k < linear.size(); ++k) {
+      const Finding& f = linear[k];
+      s += "<li data-finding=\"" + std::to_string(f.number) + "\"><strong>" + escape_html(f.claim) + "</strong>" +
+           part("On the linear model", f) + (k < structure.size() ? part("On the structure", structure[k]) : "") +
+           "</li>";
     }
     return s + "</ol>";
   }
@@ -400,14 +468,16 @@ class Page {
     }
     s += "</div></div>";
     if (m.loaded) {
-      s += "<h4>Provenance and reconstruction choices</h4>";
       s += m.provenance.is_null() ? "<p class=\"warn\">The model file gives no provenance.</p>"
-                                  : "<div class=\"provenance\">" + json_html(m.provenance) + "</div>";
+                                  : "<details class=\"provenance\"><summary>Provenance and reconstruction "
+                                    "choices</summary>" + json_html(m.provenance) + "</details>";
       nlohmann::json settings;
       if (!m.analysis.is_null()) settings["analysis"] = m.analysis;
       if (!m.damping.is_null()) settings["damping"] = m.damping;
       if (!m.control.is_null()) settings["control"] = m.control;
-      if (!settings.is_null()) s += "<h4>Analysis, damping and control settings</h4>" + json_html(settings);
+      if (!settings.is_null())
+        s += "<details class=\"settings\"><summary>Analysis, damping and control settings (the model file's "
+             "keys; SI units: s, N, m)</summary>" + json_html(settings) + "</details>";
     }
     return s + "</section>\n";
   }
@@ -456,6 +526,10 @@ class Page {
     int unc = st.uncontrolled_case();
     const CaseResult* u = unc >= 0 ? &st.cases[unc] : nullptr;
     auto [umax, node] = u ? peak(*u, nullptr) : std::pair<double, int>{kNaN, 0};
+    if (u && !st.paper_role.empty()) {  // one headline node per structure, as the verdict's
+      node = headline_node(st, assets_.paper);
+      umax = u->max_abs(node);
+    }
     HtmlTable t;
     t.id = base + "-case-table";
     t.head.push_back({th("Case"), th("Controller"), th("Actuators"), th("Saturation (N)"), th("Objective, eq. 40 (m)"),
@@ -483,21 +557,57 @@ class Page {
                       " load periods, RMS over the run. Result folders are listed under Run metadata.");
     for (const auto& c : st.cases)
       for (const std::string& note : run_notes(c)) t.notes.push_back(note);
-    return s + t.to_html() + "</section>\n";
+    return s + collapsed("Show every run (" + std::to_string(st.cases.size()) + ")") + t.to_html() +
+           "</details></section>\n";
   }
 
   std::string plant_part(const StructureReport& st, const std::string& base) {
     if (!st.plant_comparison) return "";
-    std::string s = section_open(base + "-plant", "Linear model vs the structure", 2);
-    s += "<p>" + escape_html(settle_summary(*st.plant_comparison)) + "</p>";
+    std::string s = section_open(base + "-plant", "Does the controller work on the structure?", 2);
+    s += "<p>" + escape_html(start_state_text(st)) + "</p>";
+    if (st.model.loaded && st.plant_comparison->file.ok) {
+      std::vector<StateModes> states;
+      try {
+        const Model model = load_model(st.model.file);
+        for (PrestressMode m : {PrestressMode::AsGiven, st.plant_comparison->file.prestress})
+          states.push_back(state_modes(model, m, kStateModes));
+      } catch (const std::exception& e) {
+        s += "<p class=\"warn\">No natural frequencies: " + escape_html(e.what()) + "</p>";
+      }
+      if (!states.empty()) {
+        s += "<p>" + escape_html(state_modes_sentence(states, st.model.load_hz)) + "</p>";
+        s += state_modes_table(states, st.model.load_hz, base + "-state-modes").to_html();
+      }
+    }
     s += plant_comparison_table(st, assets_.paper, base + "-plant-table").to_html();
+    s += collapsed("Show the validity checks of these runs") +
+         plant_validity_table(st, base + "-plant-validity").to_html() + "</details>";
     return s + "</section>\n";
+  }
+
+  // A block of the page the reader opens on demand (charts sized on opening).
+  static std::string collapsed(const std::string& summary) {
+    return "<details class=\"part\"><summary>" + escape_html(summary) + "</summary>";
+  }
+
+  // A run whose actuators are one of Table 5's policies (any order).
+  bool in_table5(const CaseResult& c) const {
+    std::vector<int> nodes = label_nodes(c.actuators());
+    if (nodes.empty()) return false;
+    std::sort(nodes.begin(), nodes.end());
+    for (size_t r = 0; r < assets_.paper.table5.rows.size(); ++r) {
+      std::vector<int> p = parse_node_list(assets_.paper.table5.text(r, "actuator_nodes"));
+      std::sort(p.begin(), p.end());
+      if (p == nodes) return true;
+    }
+    return false;
   }
 
   std::string histories_part(const StructureReport& st, const std::string& base) {
     int unc = st.uncontrolled_case();
     if (st.cases.empty()) return "";
-    std::string s = section_open(base + "-histories", "Displacement and actuator force histories", 2);
+    std::string s = section_open(base + "-histories", "Displacement and actuator force histories", 2) +
+                    collapsed("Show the displacement and actuator force histories");
     std::vector<const CaseResult*> shown;
     std::vector<std::string> labels;
     if (unc >= 0) {
@@ -536,7 +646,7 @@ class Page {
           ls.push_back(case_title(st.cases[unc]));
         }
         for (const auto& c : st.cases)
-          if (c.controlled() && c.result.actuators.size() == count) {
+          if (c.controlled() && c.result.actuators.size() == count && in_table5(c)) {
             cs.push_back(&c);
             ls.push_back(actuators_in_words(c.actuators()));
           }
@@ -548,7 +658,7 @@ class Page {
                           "-actuator policy of Table 5 (legend: the actuated nodes), against the uncontrolled run.");
       }
     }
-    return s + "</section>\n";
+    return s + "</details></section>\n";
   }
 
   std::string optimization_part(const StructureReport& st, const std::string& base) {
@@ -569,16 +679,26 @@ class Page {
                         td(std::to_string(o.result.convergence_step), "num"), td(std::to_string(o.evaluations()), "num"),
                         td(fixed(o.result.wall_time_s, 2), "num")});
     s += t.to_html();
-    s += "<div class=\"chart-grid\">";
-    for (const auto& o : st.optimizations) {
+    int k = 0;
+    for (const auto& o : st.optimizations)
+      if (has_baselines(o))
+        s += "<p>" + escape_html(baselines_sentence(o)) + "</p>" + collapsed("Show the search against its baselines") +
+             baselines_table(o, base + "-baselines-" + std::to_string(++k)).to_html() + "</details>";
+    s += collapsed("Show the convergence of each search") + "<div class=\"chart-grid\">";
+    bool explained = false;
+    for (const auto& group : seed_groups(st.optimizations)) {
+      const OptimizeResult& o = *group.front();
       if (o.history.empty() || o.method() == SearchMethod::Exhaustive) continue;
-      ChartSpec c = convergence_chart(next_id("chart"), o, exhaustive_for(st, o));
+      ChartSpec c = convergence_chart(next_id("chart"), group, exhaustive_for(st, o));
       const bool figure7 = o.afsa() && o.actuator_count == 4 && o.fish() == 180 && o.generations() == 150;
-      s += chart(c, std::string(figure7 ? "Counterpart of the paper's Figure 7 (N = 180 fish, MaxGen = 150). " : "") +
-                        "Best eq. 40 objective found by generation; dashed: the optimum over every placement, when "
-                        "enumerated.");
+      std::string caption = figure7 ? "Counterpart of the paper's Figure 7 (N = 180 fish, MaxGen = 150). " : "";
+      if (!explained)  // said once per structure
+        caption += "Best eq. 40 objective found by generation (over several seeds: the median, dashed the lowest and "
+                   "highest seed); red dashed: the optimum over every placement, when enumerated.";
+      explained = true;
+      s += chart(c, caption);
     }
-    s += "</div>";
+    s += "</div></details>";
     s += certificate_table_html(st.optimizations, base + "-certificate-table");
     return s + "</section>\n";
   }
@@ -607,7 +727,7 @@ class Page {
     const int primary = st.primary_case;
     if (f8.ours.empty() && f8.paper.empty() && primary < 0) return "";
     std::string s = section_open(base + "-figures-8-9", "The paper's Figures 8 and 9 on our model", 2);
-    s += "<div class=\"chart-grid\">";
+    s += collapsed("Show Figures 8 and 9 on our model") + "<div class=\"chart-grid\">";
     const std::string node = std::to_string(f8.node);
     if (f8.search) {
       ChartSpec c = figure8_chart(next_id("chart"), st, f8.ours, f8.node,
@@ -627,7 +747,7 @@ class Page {
         ChartSpec c = displacement_force_chart(next_id("chart"), st.cases[primary], n);
         if (!c.series.empty()) s += chart(c, figure9_caption(st.cases[primary], n));
       }
-    s += "</div>";
+    s += "</div></details>";
     return s + "</section>\n";
   }
 
@@ -701,7 +821,7 @@ class Page {
 
   std::string frames_part(const StructureReport& st, const std::string& base) {
     if (st.animations.empty()) return "";
-    std::string s = section_open(base + "-frames", "Rendered frames", 2);
+    std::string s = section_open(base + "-frames", "Rendered frames", 2) + collapsed("Show the key frames and players");
     for (const FrameSet& f : st.animations) {
       const int n = static_cast<int>(f.files.size());
       const std::string heading = frames_heading(st, f);
@@ -725,7 +845,7 @@ class Page {
       if (!linked()) pending_.push_back(std::move(pending));
       s += player_html(id, heading, m, fps, n > m);
     }
-    return s + "</section>\n";
+    return s + "</details></section>\n";
   }
   // The interactive 3-D view: every case with full node histories.
   std::string view3d_part(const StructureReport& st, const std::string& base) {
@@ -765,7 +885,7 @@ class Page {
     s += "<p>Each table is headed with the paper's table number; for every quantity the paper's value, ours and the "
          "difference (ours - paper). The paper gives no node coordinates, so our structures are reconstructions "
          "(see each model's provenance): differences measure the reconstruction as much as the method.</p>";
-    const std::vector<ReconstructionGap> gaps = reconstruction_gaps(in_, assets_.paper);
+    const std::vector<ReconstructionGap>& gaps = this->gaps();
     s += section_open("reconstruction-gap", "What the gaps come from", 2);
     s += reconstruction_gap_table(gaps, "reconstruction-gap-table").to_html();
     s += gaps_html(gaps, {kRoleStandardBeam, kRoleClusteredBeam, kRoleTower}, true) + "</section>\n";
@@ -774,11 +894,11 @@ class Page {
     const char* ids[] = {"table-4", "table-5", "table-8", "table-10", "table-11"};
     const char* titles[] = {"Table 4: beams, max displacement per node", "Table 5: beams, actuator policies",
                             "Table 8: tower layers", "Table 10: AFSA runs", "Table 11: actuator count"};
-    const std::vector<std::string> beams{kRoleStandardBeam, kRoleClusteredBeam}, tower{kRoleTower};
     for (int i = 0; i < 5; ++i) {
       s += section_open(ids[i], titles[i], 2) + tables[i].to_html();
-      if (i <= 1) s += gaps_html(gaps, beams, i == 0);
-      if (i == 2 || i == 4) s += gaps_html(gaps, tower, false);
+      if (i != 3)  // the gaps are explained once, above
+        s += "<p class=\"note\">Why our displacements differ from the paper's: <a href=\"#reconstruction-gap\">What "
+             "the gaps come from</a>.</p>";
       if (i == 3) s += objective_gap_html();
       if (i == 4)
         s += chart(control_rate_chart(next_id("chart"), in_, assets_.paper),
@@ -820,11 +940,63 @@ class Page {
            "</p>";
   }
 
+  inline static const std::set<std::string> kReproducibilityKeys = {"build", "date", "command", "models", "version"};
+
+  // What the study was made with and how to make it again (study.json's
+  // metadata, written by `tensegrity paper`); each model's SHA-256 checked
+  // against the file as it is now.
+  std::string reproducibility_html() const {
+    const auto& m = in_.metadata;
+    if (!m.contains("command") && !m.contains("build") && !m.contains("models")) return "";
+    HtmlTable t;
+    t.id = "reproducibility";
+    t.caption = "Reproducibility";
+    t.head.push_back({th("Item"), th("Value")});
+    auto text = [](const nlohmann::json& j, const char* key) {
+      return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+    };
+    const std::string version = text(m, "version");
+    if (!version.empty()) t.body.push_back({th("tensegrity version"), td(version)});
+    if (m.contains("build") && m["build"].is_object()) {
+      const auto& b = m["build"];
+      const bool dirty = b.value("dirty", false);
+      t.body.push_back({th("Commit"), td(text(b, "commit") + (dirty ? " (with uncommitted changes)" : ""), "mono")});
+      for (const auto& [key, name] : {std::pair<const char*, const char*>{"eigen", "Eigen"}, {"ceres", "Ceres"},
+                                      {"mesa", "Mesa"}}) {
+        const std::string v = text(b, key);
+        t.body.push_back({th(name), td(v.empty() ? "not built with it" : v)});
+      }
+    }
+    if (!text(m, "date").empty()) t.body.push_back({th("Date (UTC)"), td(text(m, "date"))});
+    if (!text(m, "command").empty()) t.body.push_back({th("Command line"), td(text(m, "command"), "mono")});
+    if (m.contains("models") && m["models"].is_object())
+      for (auto it = m["models"].begin(); it != m["models"].end(); ++it) {
+        const std::string file = text(it.value(), "file"), recorded = text(it.value(), "sha256");
+        std::string now;
+        for (const auto& st : in_.structures)
+          if (st.key == it.key() || st.dir.ends_with("/" + it.key()))
+            if (!st.model.file.empty() && fs::exists(st.model.file)) now = sha256_hex(read_text_file(st.model.file));
+        const std::string check = now.empty() ? "" : (now == recorded ? " (the file now: the same)" : " (the file now differs: " + now + ")");
+        t.body.push_back({th("Model " + it.key() + ": " + file + ", SHA-256"), td(recorded + check, now.empty() || now == recorded ? "mono" : "mono warn")});
+      }
+    return t.to_html();
+  }
+
+  std::string glossary() {
+    std::string s = section_open("glossary", "Glossary", 1) + collapsed("Show the paper's and the report's terms") +
+                    "<dl class=\"glossary\">";
+    for (const auto& [term, meaning] : paper_glossary())
+      s += "<dt>" + escape_html(term) + "</dt><dd>" + escape_html(meaning) + "</dd>";
+    return s + "</dl></details></section>\n";
+  }
+
   std::string metadata() {
     std::string s = section_open("metadata", "Run metadata", 1);
     const auto& m = in_.metadata;
     if (m.empty()) s += "<p>No run metadata (a report of separate runs; each run's settings are in its files).</p>";
+    s += reproducibility_html();
     for (auto it = m.begin(); it != m.end(); ++it) {
+      if (kReproducibilityKeys.count(it.key())) continue;
       if (it.key() == "timings_s" && it.value().is_object()) {
         HtmlTable t;
         t.id = "timings";
@@ -837,20 +1009,23 @@ class Page {
           t.body.push_back({td(st.key()), td(fixed(v, 2), "num")});
         }
         t.body.push_back({td("total"), td(fixed(total, 2), "num")});
-        s += t.to_html();
+        s += "<details class=\"metadata\"><summary>Time per stage (total " + fixed(total, 1) + " s)</summary>" +
+             t.to_html() + "</details>";
       } else {
-        s += "<h4>" + escape_html(it.key()) + "</h4>" + json_html(it.value());
+        s += "<details class=\"metadata\"><summary>" + escape_html(it.key()) + "</summary>" + json_html(it.value()) +
+             "</details>";
       }
     }
-    s += "<h4>Result folders</h4><ul class=\"dirs\">";
+    s += "<details class=\"metadata\"><summary>Result folders</summary><ul class=\"dirs\">";
     for (const auto& st : in_.structures) {
       for (const auto& c : st.cases) s += "<li><code>" + escape_html(c.dir) + "</code></li>";
       for (const auto& o : st.optimizations) s += "<li><code>" + escape_html(o.dir) + "</code></li>";
     }
-    s += "</ul><h4>This file</h4><!--report-size-->";
+    s += "</ul></details><h4>This file</h4><!--report-size-->";
     return s + "</section>\n";
   }
 
+  std::optional<std::vector<ReconstructionGap>> gaps_;
   std::vector<PlayerSequence> pending_;
   std::vector<std::string> notes_;
 

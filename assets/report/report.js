@@ -85,10 +85,25 @@
     };
     var rows = [spec.x].concat(spec.series.map(function (s) { return s.values; }));
     var plot = new uPlot(opts, rows, el);
+    // uPlot's legend is a table whose series names are header cells: they head their rows
+    Array.prototype.forEach.call(el.querySelectorAll(".u-legend th"), function (th) { th.setAttribute("scope", "row"); });
     if (group) group.plots.push(plot);
     el.dataset.rendered = "true";
     return plot;
   }
+
+  // Model pictures open at a thumbnail's size; a click (or Enter) enlarges one.
+  document.querySelectorAll("figure.picture img").forEach(function (img) {
+    var fig = img.parentNode;
+    img.tabIndex = 0;
+    img.title = "Click to enlarge";
+    function toggle() {
+      var on = fig.classList.toggle("enlarged");
+      img.title = on ? "Click to shrink" : "Click to enlarge";
+    }
+    img.addEventListener("click", toggle);
+    img.addEventListener("keydown", function (e) { if (e.key === "Enter") toggle(); });
+  });
 
   function fileName(title, ext) {
     var base = String(title || "chart").toLowerCase().replace(/[^a-z0-9]+/g, "-").replace(/^-+|-+$/g, "");
@@ -157,15 +172,52 @@
       setTimeout(function () { URL.revokeObjectURL(url); }, 1000);
     });
   });
+  // Every table as CSV: one line per row, a spanning cell followed by empty ones.
+  function tableCsv(table) {
+    var lines = [];
+    table.querySelectorAll("tr").forEach(function (tr) {
+      var cells = [];
+      tr.querySelectorAll("th, td").forEach(function (c) {
+        cells.push(csvField(c.textContent.trim()));
+        for (var k = 1; k < (c.colSpan || 1); ++k) cells.push("");
+      });
+      lines.push(cells.join(","));
+    });
+    return lines.join("\n") + "\n";
+  }
+  document.querySelectorAll(".export-table-csv").forEach(function (button) {
+    var table = button.closest(".table-wrap").querySelector("table");
+    button.addEventListener("click", function () {
+      var section = table.closest("main > section");
+      var caption = table.querySelector("caption");
+      var name = (table.id || (section ? section.id : "table")) + (caption ? " " + caption.textContent.slice(0, 60) : "");
+      var url = URL.createObjectURL(new Blob([tableCsv(table)], { type: "text/csv" }));
+      download(url, fileName(name, "csv"));
+      setTimeout(function () { URL.revokeObjectURL(url); }, 1000);
+    });
+  });
+
   function resizeCharts() {
     plots.forEach(function (p) { p.plot.setSize({ width: chartWidth(p.el), height: CHART_HEIGHT }); });
   }
   window.addEventListener("resize", resizeCharts);
+  // A chart in a collapsed block is sized when the block opens; print opens
+  // every block, so the PDF holds all of it.
+  document.querySelectorAll("details").forEach(function (d) {
+    d.addEventListener("toggle", function () {
+      if (!d.open) return;
+      plots.forEach(function (p) { if (d.contains(p.el)) p.plot.setSize({ width: chartWidth(p.el), height: CHART_HEIGHT }); });
+    });
+  });
+  function openAll() {
+    document.querySelectorAll("details").forEach(function (d) { d.open = true; });
+    resizeCharts();
+  }
   if (window.matchMedia) {
     var print = window.matchMedia("print");
-    if (print.addEventListener) print.addEventListener("change", resizeCharts);
+    if (print.addEventListener) print.addEventListener("change", function (e) { if (e.matches) openAll(); else resizeCharts(); });
   }
-  window.addEventListener("beforeprint", resizeCharts);
+  window.addEventListener("beforeprint", openAll);
   window.addEventListener("afterprint", resizeCharts);
 
   // ---- playback shared by players and views: play/pause, scrub, speed ----

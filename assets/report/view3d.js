@@ -7,13 +7,6 @@
   "use strict";
   var R = window.TensegrityReport, data = R.data, Transport = R.Transport;
 
-  function webglAvailable() {
-    try {
-      var c = document.createElement("canvas");
-      return !!(c.getContext("webgl2") || c.getContext("webgl"));
-    } catch (e) { return false; }
-  }
-
   function decodeInt16(b64) {
     var bin = atob(b64), n = bin.length >> 1, out = new Int16Array(n);
     for (var i = 0; i < n; ++i) {
@@ -73,13 +66,36 @@
     camera.up.set(0, 0, 1);
     var controls = new T.OrbitControls(camera, canvas);
     var besideSelect = el.querySelector(".view3d-beside"), pair = false;
+    // The default camera looks from one fixed direction and stands where the
+    // structure's box (of both copies side by side, padded by the support
+    // boxes) fills the view as far as it can: the nearest position from which
+    // every corner lies inside both fields of view, centred between the
+    // extreme corners across and up (so a long beam fills the width, a tall
+    // tower the height, seen in perspective).
+    var viewDir = new T.Vector3(1.1, -1.5, 0.8).normalize(), atHome = true;
     function home() {
-      var target = centre.clone(), distance = 1.25 * size;
-      if (pair) {
-        target.setComponent(across, target.getComponent(across) + offset[across] / 2);
-        distance *= 1.5;
+      atHome = true;
+      var boxLo = lo.clone(), boxHi = hi.clone(), pad = 0.03 * size;
+      if (pair) boxHi.setComponent(across, boxHi.getComponent(across) + offset[across]);
+      boxLo.subScalar(pad); boxHi.addScalar(pad);
+      var centreOfBox = new T.Vector3().addVectors(boxLo, boxHi).multiplyScalar(0.5);
+      var right = new T.Vector3().crossVectors(viewDir.clone().negate(), camera.up).normalize();
+      var up = new T.Vector3().crossVectors(right, viewDir.clone().negate());
+      var tanUp = Math.tan(camera.fov * Math.PI / 360), tanAcross = tanUp * camera.aspect;
+      // A corner at (x, y, depth towards the camera) is in view from (cx, cy, D)
+      // when |x - cx| <= tan * (D - depth): per axis the nearest D is the mean of
+      // the two one-sided bounds, at cx halfway between them.
+      var reach = [-Infinity, -Infinity, -Infinity, -Infinity], corner = new T.Vector3();
+      for (var c = 0; c < 8; ++c) {
+        corner.set(c & 1 ? boxHi.x : boxLo.x, c & 2 ? boxHi.y : boxLo.y, c & 4 ? boxHi.z : boxLo.z).sub(centreOfBox);
+        var depth = corner.dot(viewDir), x = corner.dot(right) / tanAcross, y = corner.dot(up) / tanUp;
+        reach = [Math.max(reach[0], depth + x), Math.max(reach[1], depth - x),
+                 Math.max(reach[2], depth + y), Math.max(reach[3], depth - y)];
       }
-      camera.position.copy(target).add(new T.Vector3(1.1, -1.5, 0.8).normalize().multiplyScalar(distance));
+      var distance = 1.06 * Math.max((reach[0] + reach[1]) / 2, (reach[2] + reach[3]) / 2) || size;
+      var target = centreOfBox.clone().addScaledVector(right, tanAcross * (reach[0] - reach[1]) / 2)
+                                      .addScaledVector(up, tanUp * (reach[2] - reach[3]) / 2);
+      camera.position.copy(target).addScaledVector(viewDir, distance);
       controls.target.copy(target);
       controls.update();
     }
@@ -172,20 +188,47 @@
       for (var k = 0; k < c.frames; ++k) frameTimes.push(c.t0 + k / v.fps);
     }
 
+    // Beside mode names each copy: a label over the top of its box, placed
+    // where the camera projects that point.
+    var copyLabels = [0, 1].map(function () {
+      var d = document.createElement("div");
+      d.className = "view3d-copy-label";
+      d.hidden = true;
+      stage.appendChild(d);
+      return d;
+    });
+    function placeCopyLabels() {
+      [[current, [0, 0, 0]], [other, offset]].forEach(function (pairOf, i) {
+        var d = copyLabels[i];
+        d.hidden = other < 0;
+        if (d.hidden) return;
+        d.textContent = cases[pairOf[0]].c.title;
+        var p = new T.Vector3(centre.x + pairOf[1][0], centre.y + pairOf[1][1], hi.z + pairOf[1][2]).project(camera);
+        var w = canvas.clientWidth, h = canvas.clientHeight, lw = d.offsetWidth, lh = d.offsetHeight;
+        // just above the copy's top, kept inside the canvas
+        var x = Math.min(Math.max((p.x + 1) / 2 * w, lw / 2 + 2), w - lw / 2 - 2);
+        var y = Math.min(Math.max((1 - p.y) / 2 * h - lh - 4, 2), h - lh - 2);
+        d.style.left = (x + canvas.offsetLeft) + "px";
+        d.style.top = (y + canvas.offsetTop) + "px";
+      });
+    }
+
     function draw() {
       var c = cases[current].c, k = Math.min(frame, c.frames - 1);
       main.update(cases[current], k);
       if (other >= 0) beside.update(cases[other], k);
       renderer.render(scene, camera);
+      placeCopyLabels();
       label.textContent = "t = " + frameTimes[k].toFixed(2) + " s, frame " + (k + 1) + " / " + c.frames;
       el.dataset.frame = String(k);
     }
 
     function resize() {
-      var w = Math.max(200, Math.floor(stage.clientWidth || 600)), h = Math.round(Math.min(560, Math.max(240, 0.58 * w)));
+      var w = Math.max(200, Math.floor(stage.clientWidth || 600)), h = Math.round(Math.min(500, Math.max(240, 0.58 * w)));
       renderer.setSize(w, h, false);
       camera.aspect = w / h;
       camera.updateProjectionMatrix();
+      if (atHome) home();  // refitted to the new shape until the reader turns the view
       draw();
     }
 
@@ -199,6 +242,7 @@
       draw();
     });
     controls.addEventListener("change", draw);
+    controls.addEventListener("start", function () { atHome = false; });
     caseSelect.addEventListener("change", function () {
       var t = frameTimes[frame];
       current = caseSelect.selectedIndex;
@@ -213,18 +257,36 @@
     transport.go(0, false);
   }
 
-  var gl = Object.keys(data.views || {}).length ? webglAvailable() : false;
-  document.querySelectorAll(".view3d[data-view3d]").forEach(function (el) {
+  // Each view is built when it comes near the screen (a WebGL context per
+  // view, none made only to probe): opening the page costs no WebGL work.
+  function build(el) {
+    if (el.dataset.ready) return;
     var v = data.views[el.dataset.view3d];
     if (!v) throw new Error("no data for 3-D view " + el.dataset.view3d);
-    if (!gl || !window.TensegrityThree) {
+    try {
+      if (!window.TensegrityThree) throw new Error("no three.js");
+      View3d(el, v);
+      el.dataset.ready = "true";
+    } catch (e) {
       el.querySelector(".view3d-stage").textContent = "This browser offers no WebGL: the 3-D view cannot be drawn.";
       el.dataset.ready = "no-webgl";
-      return;
     }
-    View3d(el, v);
-    el.dataset.ready = "true";
-  });
+  }
+  var views = document.querySelectorAll(".view3d[data-view3d]");
+  views.forEach(function (el) { if (!data.views[el.dataset.view3d]) throw new Error("no data for 3-D view " + el.dataset.view3d); });
+  if (window.IntersectionObserver) {
+    var near = new IntersectionObserver(function (entries) {
+      entries.forEach(function (e) {
+        if (!e.isIntersecting) return;
+        near.unobserve(e.target);
+        build(e.target);
+      });
+    }, { rootMargin: "800px 0px" });
+    views.forEach(function (el) { near.observe(el); });
+  } else {
+    views.forEach(build);
+  }
+  window.addEventListener("beforeprint", function () { views.forEach(build); });
 
   document.body.dataset.reportReady = "true";
 })();

@@ -49,6 +49,13 @@ void append_number(std::string& out, double v) {
   out.append(buf, ec == std::errc() ? p : buf);
 }
 
+// A history value at kHistorySignificantDigits (docs/result-format.md).
+void append_history_value(std::string& out, double v) {
+  char buf[32];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, kHistorySignificantDigits);
+  out.append(buf, ec == std::errc() ? p : buf);
+}
+
 }  // namespace
 
 std::vector<std::string> history_columns(const TimeHistory& h) {
@@ -462,15 +469,15 @@ void write_simulation(const std::string& dir, const SimulationRecord& record) {
       for (int a = 0; a < 3; ++a)
         if (h.free_axes[static_cast<size_t>(i)][a]) {
           csv += ',';
-          append_number(csv, h.displacement(k, 3 * i + a));
+          append_history_value(csv, h.displacement(k, 3 * i + a));
         }
     for (Eigen::Index c = 0; c < h.inputs.cols(); ++c) {
       csv += ',';
-      append_number(csv, h.inputs(k, c));
+      append_history_value(csv, h.inputs(k, c));
     }
     for (Eigen::Index c = 0; c < h.element_forces.cols(); ++c) {
       csv += ',';
-      append_number(csv, h.element_forces(k, c));
+      append_history_value(csv, h.element_forces(k, c));
     }
     csv += '\n';
     if (csv.size() >= kBlockBytes) {

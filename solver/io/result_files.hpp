@@ -31,6 +31,15 @@ PrestressRecord prestress_from_json(const nlohmann::json& j, const JsonReader& r
 // Column names in the documented order.
 std::vector<std::string> history_columns(const TimeHistory& h);
 
+// history.csv's displacements, inputs and element forces are written at this
+// many significant digits (a relative rounding of at most 5e-10, far below any
+// figure the report computes from them, in a much smaller file than the
+// 17 digits of an exact form); times stay exact (t_k = k dt).
+inline constexpr int kHistorySignificantDigits = 10;
+// What that rounding may move a value by, relative to it: half a unit of the
+// 10th significant digit.
+inline constexpr double kHistoryRelativeRounding = 5e-10;
+
 // Writes DIR/history.csv and DIR/result.json atomically (DIR is created if
 // needed). Throws std::runtime_error naming the path on I/O failure, leaving
 // no partial file behind; std::logic_error on inconsistent sizes.

@@ -63,25 +63,29 @@ TEST(SimulateCli, WritesConsistentResultAndHistory) {
   EXPECT_EQ(h.element_labels.front(), "m1");
   EXPECT_EQ(h.element_labels.back(), "c4");  // the tower's four corner chains
   EXPECT_NEAR(h.t[res.steps], 2.0, 1e-12);
-  // result.json's numbers are those of the history (independent recomputation).
+  // result.json's numbers are those of the history (independent recomputation),
+  // to the history's precision: 10 significant digits, a relative rounding of
+  // at most 5e-10 per value (docs/result-format.md).
+  const double digits = 5e-10;
   double objective = 0.0;
   for (const auto& [id, n] : res.nodes) {
     const int c = h.node_column(id);
     ASSERT_GE(c, 0);
     const Eigen::VectorXd u = h.along(c, res.observed_direction).cwiseAbs();
-    EXPECT_DOUBLE_EQ(n.max_abs_m, u.maxCoeff());
-    EXPECT_NEAR(n.mean_abs_m, u.mean(), 1e-14 * u.sum());
+    EXPECT_NEAR(n.max_abs_m, u.maxCoeff(), digits * n.max_abs_m);
+    EXPECT_NEAR(n.mean_abs_m, u.mean(), digits * u.mean());
     for (int axis = 0; axis < 3; ++axis)
-      EXPECT_DOUBLE_EQ(n.max_abs_xyz_m[axis], h.displacement.col(3 * c + axis).cwiseAbs().maxCoeff());
+      EXPECT_NEAR(n.max_abs_xyz_m[axis], h.displacement.col(3 * c + axis).cwiseAbs().maxCoeff(),
+                  digits * n.max_abs_xyz_m[axis]);
     ASSERT_TRUE(n.control_rate.has_value());
     EXPECT_NEAR(*n.control_rate, (*n.uncontrolled_max_abs_m - n.max_abs_m) / *n.uncontrolled_max_abs_m, 1e-12);
     objective += u.mean() + u.maxCoeff();
   }
-  EXPECT_NEAR(res.objective, objective, 1e-12 * objective);
+  EXPECT_NEAR(res.objective, objective, digits * objective);
   for (size_t a = 0; a < res.actuators.size(); ++a) {
     const Eigen::VectorXd u = h.inputs.col(static_cast<Eigen::Index>(a));
-    EXPECT_DOUBLE_EQ(res.actuators[a].peak, u.cwiseAbs().maxCoeff());
-    EXPECT_NEAR(res.actuators[a].rms, std::sqrt(u.squaredNorm() / u.size()), 1e-12 * res.actuators[a].rms);
+    EXPECT_NEAR(res.actuators[a].peak, u.cwiseAbs().maxCoeff(), digits * res.actuators[a].peak);
+    EXPECT_NEAR(res.actuators[a].rms, std::sqrt(u.squaredNorm() / u.size()), digits * res.actuators[a].rms);
     EXPECT_STREQ(res.actuators[a].unit(), "N");
   }
   ASSERT_TRUE(res.fmpc.has_value());

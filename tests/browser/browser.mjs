@@ -61,23 +61,30 @@ async function analyse(browser, pngs, background, palette = []) {
       const seen = new Set();
       const rgb = colours.map((h) => [1, 3, 5].map((k) => parseInt(h.substr(k, 2), 16)));
       let foreground = 0, changed = -1, matching = 0;
+      const box = { left: width, right: -1, top: height, bottom: -1 };  // of the foreground
       for (let i = 0; i < px.length; i += 4) {
         if (i % (4 * 7) === 0) seen.add((px[i] << 16) | (px[i + 1] << 8) | px[i + 2]);
-        if (far(px, i, bg, 0)) ++foreground;
+        if (far(px, i, bg, 0)) {
+          ++foreground;
+          const x = (i / 4) % width, y = Math.floor(i / 4 / width);
+          box.left = Math.min(box.left, x); box.right = Math.max(box.right, x);
+          box.top = Math.min(box.top, y); box.bottom = Math.max(box.bottom, y);
+        }
         if (rgb.some((c) => Math.abs(px[i] - c[0]) + Math.abs(px[i + 1] - c[1]) + Math.abs(px[i + 2] - c[2]) <= 12)) ++matching;
       }
       if (images[1] && images[1].px.length === px.length) {
         changed = 0;
         for (let i = 0; i < px.length; i += 4) if (far(px, i, images[1].px, i)) ++changed;
       }
-      return { colours: seen.size, foreground, matching, pixels: px.length / 4, width, height, changed };
+      return { colours: seen.size, foreground, matching, pixels: px.length / 4, width, height, changed, box };
     }, [pngs.map((p) => p.toString('base64')), background, palette]);
   } finally {
     await page.close();
   }
 }
 
-// palette: '#rrggbb' colours; `matching` counts the pixels near any of them.
+// palette: '#rrggbb' colours; `matching` counts the pixels near any of them;
+// `box` bounds the pixels off the background.
 export const pixelStats = (browser, png, background = [255, 255, 255], palette = []) =>
   analyse(browser, [png], background, palette);
 

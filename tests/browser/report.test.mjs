@@ -19,13 +19,16 @@ const expectedSections = (process.env.EXPECT_SECTIONS || '').split(',').filter(B
 const minCharts = Number(process.env.MIN_CHARTS || '1');
 const minPlayers = Number(process.env.MIN_PLAYERS || '0');
 const minViews = Number(process.env.MIN_VIEWS || '0');
+const maxHeight = Number(process.env.MAX_HEIGHT || '0');  // px at 1440 px wide; 0: no limit
 
-let browser, url, desktop;
+let browser, url, desktop, openedHeight;
 before(async () => {
   assert.ok(reportPath, 'set REPORT_HTML to the report to open');
   url = pathToFileURL(copyAlone(reportPath)).href;
   browser = await launch();
   desktop = await open(1440);  // shared by the tests below but the narrow layout
+  // the page's height as a reader opens it (before any test opens a block)
+  openedHeight = await desktop.page.evaluate(() => document.documentElement.scrollHeight);
 });
 after(async () => { await browser?.close(); });
 
@@ -33,10 +36,13 @@ async function open(width, height = 1000) {
   const context = await browser.newContext({ viewport: { width, height }, acceptDownloads: true });
   const page = await context.newPage();
   const problems = watch(page, url);
+  const start = Date.now();
   // The load event of a self-contained page of several MB: generous, as the
   // test machines are shared (the time to ready is measured and printed).
   await page.goto(url, { waitUntil: 'load', timeout: 180000 });
   await page.waitForSelector('body[data-report-ready="true"]', { timeout: 60000 });
+  // measured, not asserted (timings depend on the machine's load): docs/performance.md
+  console.log(`ready in ${Date.now() - start} ms at ${width} px`);
   return { page, problems, context };
 }
 
@@ -47,8 +53,17 @@ function groupOf(data, sync) {
   return Object.entries(data.charts).filter(([, c]) => c.sync === sync).map(([id]) => id);
 }
 
+// Opens the collapsed blocks around an element, as a reader would to see it.
+async function reveal(page, selector) {
+  await page.$eval(selector, (el) => {
+    for (let d = el.closest('details'); d; d = d.parentElement && d.parentElement.closest('details')) d.open = true;
+  });
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
 // Hovers a chart at a fraction of its width; returns the time under the cursor.
 async function hover(page, chartId, fraction) {
+  await reveal(page, `#${chartId}`);
   const over = page.locator(`#${chartId} .u-over`);
   await over.scrollIntoViewIfNeeded();
   const box = await over.boundingBox();
@@ -110,12 +125,49 @@ test('the report alone opens clean: sections, contents, charts, images', async (
   assert.deepEqual(problems, []);
 });
 
+test('short enough, every table downloadable as CSV, skip link and header scope', async () => {
+  const { page, problems } = desktop;
+  console.log(`page height at 1440 px: ${openedHeight} px`);
+  if (maxHeight > 0) assert.ok(openedHeight <= maxHeight, `the page is ${openedHeight} px tall at 1440 px, over ${maxHeight}`);
+  // the skip link is the first stop of the keyboard and leads to the report
+  const skip = await page.evaluate(() => {
+    const a = document.querySelector('a.skip-link');
+    return a && { first: document.body.querySelector('a, button, input, select, summary') === a,
+      target: !!document.getElementById(a.getAttribute('href').slice(1)) };
+  });
+  assert.deepEqual(skip, { first: true, target: true }, 'skip link');
+  const unscoped = await page.$$eval('th', (ths) => ths.filter((t) => !['col', 'colgroup', 'row'].includes(t.getAttribute('scope'))).length);
+  assert.equal(unscoped, 0, 'header cells without scope');
+  const tables = await page.$$eval('table:not(.u-legend)', (ts) => ts.map((t) => ({
+    id: t.id, rows: t.querySelectorAll('tr').length,
+    button: !!t.closest('.table-wrap')?.querySelector('.export-table-csv'),
+    // the first row as the CSV holds it: a spanning cell followed by empty ones
+    first: [...t.querySelector('tr').querySelectorAll('th, td')].flatMap((c) =>
+      [c.textContent.trim()].concat(Array(Math.max(0, c.colSpan - 1)).fill(''))) })));
+  assert.ok(tables.length > 0, 'no tables');
+  assert.deepEqual(tables.filter((t) => !t.button).map((t) => t.id), [], 'tables without a CSV download');
+  const named = tables.filter((t) => t.id);
+  for (const t of [named[0], named[named.length - 1]]) {
+    await reveal(page, `table#${t.id}`);
+    const box = page.locator('.table-wrap').filter({ has: page.locator(`table#${t.id}`) });
+    await box.scrollIntoViewIfNeeded();
+    const [csv] = await Promise.all([page.waitForEvent('download'), box.locator('.export-table-csv').click()]);
+    assert.match(csv.suggestedFilename(), /\.csv$/);
+    const lines = readFileSync(await csv.path(), 'utf8').trimEnd().split('\n');
+    assert.equal(lines.length, t.rows, `CSV rows of table ${t.id}`);
+    const quoted = (v) => (/[",\n]/.test(v) ? `"${v.replace(/"/g, '""')}"` : v);
+    assert.equal(lines[0], t.first.map(quoted).join(','), `CSV header of ${t.id}`);
+  }
+  assert.deepEqual(problems, []);
+});
+
 test('charts export as PNG and their data as CSV', async () => {
   const { page, problems } = desktop;
   const data = await reportData(page);
   const ids = Object.keys(data.charts);
   for (const id of [ids[0], ids[ids.length - 1]]) {
     const spec = data.charts[id];
+    await reveal(page, `#${id}`);
     const box = page.locator(`.chart-box:has(#${id})`);
     await box.scrollIntoViewIfNeeded();
     const [png] = await Promise.all([page.waitForEvent('download'), box.locator('.export-png').click()]);
@@ -143,6 +195,7 @@ test('players: frame rate, speed label, synced both ways with the charts', async
   assert.ok(players.length >= minPlayers, `${players.length} players, expected at least ${minPlayers}`);
   for (const id of players) {
     const p = data.players[id];
+    await reveal(page, `#${id}`);
     const player = page.locator(`#${id}`);
     await player.scrollIntoViewIfNeeded();
     assert.equal(await player.getAttribute('data-ready'), 'true');
@@ -185,6 +238,8 @@ test('3-D views: the structure is drawn and moves with the time cursor', async (
     const v = data.views[id];
     const view = page.locator(`#${id}`);
     await view.scrollIntoViewIfNeeded();
+    // built when it comes near the screen
+    await page.waitForFunction((el) => !!el.dataset.ready, await view.elementHandle(), { timeout: 60000 });
     assert.equal(await view.getAttribute('data-ready'), 'true', `view ${id} not drawn (no WebGL?)`);
     const canvas = view.locator('.view3d-canvas');
     // the case that moves most: the uncontrolled one when there is one
@@ -194,6 +249,12 @@ test('3-D views: the structure is drawn and moves with the time cursor', async (
     const first = await canvas.screenshot();
     const stats = await pixelStats(browser, first, [255, 255, 255], v.colormap);
     assert.ok(stats.foreground > 0.005 * stats.pixels, `view ${id}: structure not drawn (${stats.foreground} px)`);
+    // framed at the default camera: nothing cut at an edge, and it fills the width or the height
+    const drawn = stats.box;
+    assert.ok(drawn.left > 2 && drawn.top > 2 && drawn.right < stats.width - 3 && drawn.bottom < stats.height - 3,
+      `view ${id}: the structure touches the canvas edge (${JSON.stringify(drawn)} in ${stats.width}x${stats.height})`);
+    assert.ok(drawn.right - drawn.left > 0.75 * stats.width || drawn.bottom - drawn.top > 0.75 * stats.height,
+      `view ${id}: the structure fills neither the width nor the height (${JSON.stringify(drawn)})`);
     // cables in the frames' colormap: pixels of the colormap's colours
     assert.ok(stats.matching > 0.0005 * stats.pixels, `view ${id}: no cable in the colormap's colours (${stats.matching} px)`);
     // the time follows the charts' cursor
@@ -226,7 +287,20 @@ test('3-D views: the structure is drawn and moves with the time cursor', async (
       const two = await pixelStats(browser, await canvas.screenshot());
       assert.ok(two.foreground > 1.3 * alone.foreground * (1.25 / 1.875) ** 2,
         `view ${id}: no second structure beside the first (${alone.foreground} -> ${two.foreground} px)`);
+      // each copy named by its run, over the canvas, the first to the left of the second
+      const labels = await view.locator('.view3d-copy-label').evaluateAll((ls) => ls.map((l) => ({
+        text: l.textContent, hidden: l.hidden, box: l.getBoundingClientRect().toJSON() })));
+      const area = await canvas.boundingBox();
+      assert.deepEqual(labels.map((l) => [l.text, l.hidden]),
+        [[v.cases[index].title, false], [v.cases[index === 0 ? 1 : 0].title, false]], `view ${id}: copy labels`);
+      for (const l of labels)
+        assert.ok(l.box.x + l.box.width / 2 >= area.x && l.box.x + l.box.width / 2 <= area.x + area.width &&
+          l.box.y >= area.y - 2 && l.box.y <= area.y + area.height, `view ${id}: label "${l.text}" off the canvas`);
+      assert.ok(labels[0].box.x + labels[0].box.width / 2 !== labels[1].box.x + labels[1].box.width / 2 ||
+        labels[0].box.y !== labels[1].box.y, `view ${id}: both labels at one place`);
       await view.locator('.view3d-beside').selectOption('-1');
+      assert.ok(await view.locator('.view3d-copy-label').evaluateAll((ls) => ls.every((l) => l.hidden)),
+        `view ${id}: copy labels left after beside mode`);
     }
   }
   assert.deepEqual(problems, []);

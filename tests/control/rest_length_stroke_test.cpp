@@ -77,12 +77,15 @@ TEST(RestLengthStroke, TheDefaultStrokeBoundsEveryInputAndTheResultSaysWhereItBi
     ASSERT_TRUE(r.limit && r.rest_length_m) << r.label;
     EXPECT_NEAR(*r.rest_length_m, l0[a], 1e-9 * l0[a]) << r.label;
     EXPECT_NEAR(*r.limit, kDefaultRestLengthStroke * l0[a], 1e-9 * l0[a]) << r.label;
+    // history.csv holds the inputs to kHistorySignificantDigits: a sample at
+    // the limit reads back within kHistoryRelativeRounding of it.
+    const double rounding = kHistoryRelativeRounding;
     const double peak = bounded.history.inputs.col(a).cwiseAbs().maxCoeff();
-    EXPECT_LE(peak, *r.limit * (1 + 1e-12)) << r.label;
+    EXPECT_LE(peak, *r.limit * (1 + rounding)) << r.label;
     // The samples counted at the limit are the history's.
     int at = 0;
     for (Eigen::Index k = 0; k < bounded.history.inputs.rows(); ++k)
-      at += std::abs(bounded.history.inputs(k, a)) >= *r.limit * (1 - 1e-12);
+      at += std::abs(bounded.history.inputs(k, a)) >= *r.limit * (1 - rounding);
     EXPECT_EQ(r.samples_at_limit, at) << r.label;
   }
   EXPECT_GT(bounded.result.actuators[0].samples_at_limit, 0);  // the stroke binds

@@ -142,14 +142,23 @@ TEST(ResultFiles, RoundTripIsExact) {
   still.nodes[5].control_rate = std::numeric_limits<double>::quiet_NaN();
   write_simulation(d.string(), {still, h});
   EXPECT_TRUE(std::isnan(*read_simulation(d.string()).result.nodes.at(5).control_rate));
-  // Shortest round-trip form: bit exact.
+  // Times in the shortest round-trip form: bit exact; the values at 10
+  // significant digits: within half a unit of the 10th digit, and not exact
+  // (the sample's values need all 17).
   EXPECT_TRUE(back.history.t == h.t);
-  EXPECT_TRUE(back.history.displacement == h.displacement);
-  EXPECT_TRUE(back.history.inputs == h.inputs);
-  EXPECT_TRUE(back.history.element_forces == h.element_forces);
+  auto within_10_digits = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    for (Eigen::Index i = 0; i < a.size(); ++i)
+      if (!(std::abs(a.data()[i] - b.data()[i]) <= 5e-10 * std::abs(b.data()[i]))) return false;
+    return a.rows() == b.rows() && a.cols() == b.cols();
+  };
+  EXPECT_TRUE(within_10_digits(back.history.displacement, h.displacement));
+  EXPECT_TRUE(within_10_digits(back.history.inputs, h.inputs));
+  EXPECT_TRUE(within_10_digits(back.history.element_forces, h.element_forces));
+  EXPECT_FALSE(back.history.displacement == h.displacement);
+  EXPECT_EQ(back.history.displacement.col(4), h.displacement.col(4));  // zeros stay zeros
   EXPECT_EQ(back.history.free_axes, h.free_axes);
   EXPECT_EQ(back.history.element_labels, h.element_labels);
-  EXPECT_EQ(back.history.along(1, Eigen::Vector3d(0, 0, 1)), h.displacement.col(5));
+  EXPECT_EQ(back.history.along(1, Eigen::Vector3d(0, 0, 1)), back.history.displacement.col(5));
 }
 
 template <class F>

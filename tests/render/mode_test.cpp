@@ -73,9 +73,25 @@ TEST(ModeMotion, IsARunRecordTheReadersAccept) {
   fs::remove_all(dir);
   write_simulation(dir.string(), m.series.record);
   const ResultSeries back = read_result(dir.string(), model);
-  EXPECT_EQ(back.record.history, m.series.record.history);
+  // history.csv keeps times exact and values to kHistorySignificantDigits.
+  auto within_rounding = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+    for (Eigen::Index i = 0; i < a.size(); ++i)
+      if (!(std::abs(a.data()[i] - b.data()[i]) <= kHistoryRelativeRounding * std::abs(b.data()[i])))
+        return false;
+    return true;
+  };
+  const TimeHistory& h = back.record.history;
+  const TimeHistory& g = m.series.record.history;
+  EXPECT_EQ(h.t, g.t);
+  EXPECT_TRUE(within_rounding(h.displacement, g.displacement));
+  EXPECT_TRUE(within_rounding(h.inputs, g.inputs));
+  EXPECT_TRUE(within_rounding(h.element_forces, g.element_forces));
+  EXPECT_EQ(h.free_axes, g.free_axes);
+  EXPECT_EQ(h.element_labels, g.element_labels);
   EXPECT_EQ(back.result().case_label, m.series.result().case_label);
-  EXPECT_EQ(back.u, m.series.u);
+  // u is a projection of the displacements: a sum of up to three rounded terms.
+  EXPECT_TRUE((back.u - m.series.u).cwiseAbs().maxCoeff() <= 3 * kHistoryRelativeRounding * g.displacement.cwiseAbs().maxCoeff());
   EXPECT_EQ(back.reference_offset, m.series.reference_offset);
   fs::remove_all(dir);
 }

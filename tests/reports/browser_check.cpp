@@ -30,7 +30,8 @@ int run_browser_check(const BrowserCheck& check, std::string* log) {
   std::string cmd = "cd " + shell_quoted(source_dir()) + " && REPORT_HTML=" + shell_quoted(check.report) +
                     " EXPECT_SECTIONS=" + shell_quoted(sections) + " MIN_CHARTS=" + std::to_string(check.min_charts) +
                     " MIN_PLAYERS=" + std::to_string(check.min_players) +
-                    " MIN_VIEWS=" + std::to_string(check.min_views) + " SCREENSHOT=" + shell_quoted(check.screenshot) +
+                    " MIN_VIEWS=" + std::to_string(check.min_views) +
+                    " MAX_HEIGHT=" + std::to_string(check.max_height_px) + " SCREENSHOT=" + shell_quoted(check.screenshot) +
                     " node --test tests/browser/report.test.mjs > " + shell_quoted(log_file) + " 2>&1";
   int status = std::system(cmd.c_str());
   if (log) {

@@ -12,6 +12,7 @@ struct BrowserCheck {
   int min_charts = 1;
   int min_players = 0;
   int min_views = 0;   // interactive 3-D views
+  int max_height_px = 20000;  // the page's height at 1440 px wide (0: no limit)
   std::string screenshot;
 };
 

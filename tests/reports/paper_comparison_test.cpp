@@ -99,21 +99,22 @@ TEST_F(Study, Table10MatchesRunsByFishAndIterations) {
   HtmlTable t = table10(in, paper);
   ASSERT_EQ(t.body.size(), 12u);
   const auto& first = t.body[0];  // 30 fish, 30 iterations: one run exists
-  ASSERT_EQ(first.size(), 12u);
+  ASSERT_EQ(first.size(), 13u);
   EXPECT_EQ(first[2].text, "16");
   EXPECT_EQ(first[3].text, "10");   // convergence_step of the run
   EXPECT_EQ(first[4].text, "100");  // history evaluations at generation 10 (10 per generation)
   EXPECT_EQ(first[5].text, "70");
   EXPECT_EQ(first[6].text, "1.50");  // ran alone: its own wall time
   EXPECT_EQ(first[7].text, "23.5489");
-  EXPECT_EQ(first[8].text, "6.5000");
-  EXPECT_EQ(first[10].text, "0 of 1");  // 6.5 > the certified optimum 6.0 of afsa_4
-  EXPECT_EQ(first[11].text, "4 11 12 18");
+  EXPECT_EQ(first[8].text, "6.5000");   // the median of one seed
+  EXPECT_EQ(first[10].text, "6.5000");  // the best of one seed
+  EXPECT_EQ(first[11].text, "0 of 1 (0 %)");  // 6.5 > the certified optimum 6.0 of afsa_4
+  EXPECT_EQ(first[12].text, "4 11 12 18");
   EXPECT_EQ(t.body[1][8].text, "-");  // 30 fish, 60 iterations: not run
   for (const auto& n : t.notes) EXPECT_EQ(n.find("speed-up 1"), std::string::npos);
 }
 
-TEST_F(Study, Table10GivesTheSpreadOverSeedsAndHidesTimesFromAStore) {
+TEST_F(Study, Table10GivesTheMedianAndSuccessRateOverSeedsAndHidesTimesFromAStore) {
   // A second seed of the 30 x 30 case that reached the optimum, on a store.
   fs::path from = dir / "tower" / "afsa_4_fish30_gen30", to = dir / "tower" / "afsa_4_fish30_gen30_seed2";
   fs::create_directories(to);
@@ -128,8 +129,22 @@ TEST_F(Study, Table10GivesTheSpreadOverSeedsAndHidesTimesFromAStore) {
   EXPECT_EQ(t.body[0][3].text, "15 (10-20)");   // median (range) of the convergence steps
   EXPECT_EQ(t.body[0][4].text, "150 (100-200)");
   EXPECT_EQ(t.body[0][6].text, "from a store");
-  EXPECT_EQ(t.body[0][8].text, "6.0000");      // the best over the seeds
-  EXPECT_EQ(t.body[0][10].text, "1 of 2");
+  EXPECT_EQ(t.body[0][8].text, "6.2500");       // the median of 6.5 and 6.0
+  EXPECT_EQ(t.body[0][10].text, "6.0000");      // the best over the seeds
+  EXPECT_EQ(t.body[0][11].text, "1 of 2 (50 %)");
+
+  // Every seed on a store: our time column carries no information and goes.
+  auto first = nlohmann::json::parse(read_text_file((from / "optimize.json").string()));
+  first["settings"]["store_placements_before"] = 50;
+  write_text(from / "optimize.json", first.dump());
+  in = collect_report({dir.path().string()});
+  t = table10(in, paper);
+  ASSERT_EQ(t.body[0].size(), 12u);
+  EXPECT_EQ(t.body[0][5].text, "70");        // the paper's minutes
+  EXPECT_EQ(t.body[0][6].text, "23.5489");   // then the paper's objective
+  bool said = false;
+  for (const auto& n : t.notes) said = said || n.find("are not shown") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 TEST_F(Study, TiedOptimaAreReadFromTheStudyMetadata) {

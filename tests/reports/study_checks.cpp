@@ -30,6 +30,12 @@ double written_rate(const StructureReport& s, const std::vector<int>& nodes, int
   return 100.0 * *it->second.control_rate;
 }
 
+// A peak control rate (%) from history.csv against result.json's, computed at
+// full precision by the closed loop: the history's values are rounded to 10
+// significant digits (relative 5e-10), which moves 100 (1 - c / u) by at most
+// 100 * 5e-10 * 2 c / u <= 1e-7 points (c <= u); ten times that bound.
+constexpr double kHistoryRatePoints = 1e-6;
+
 }  // namespace
 
 void expect_headlines_match_result_files(const ReportInput& in) {
@@ -42,7 +48,7 @@ void expect_headlines_match_result_files(const ReportInput& in) {
     EXPECT_DOUBLE_EQ(h.rows[0].ours, *n.uncontrolled_max_abs_m) << s.title;
     EXPECT_DOUBLE_EQ(h.rows[1].ours, n.max_abs_m) << s.title;
     // The peak rate from the histories equals the closed loop's own.
-    EXPECT_NEAR(h.rates.peak_pct, 100.0 * *n.control_rate, 1e-9) << s.title;
+    EXPECT_NEAR(h.rates.peak_pct, 100.0 * *n.control_rate, kHistoryRatePoints) << s.title;
     EXPECT_NEAR(h.rows[2].ours, 100.0 * *n.control_rate, 1e-9) << s.title;
     EXPECT_TRUE(std::isfinite(h.rates.steady_pct) && std::isfinite(h.rates.rms_pct)) << s.title;
     // The paper's numbers are the tables' (Table 4 node 32 for the beams, Table 8 node 18 for the tower).
@@ -132,7 +138,8 @@ void expect_plant_comparison_consistent(const ReportInput& in, const fs::path& s
         const CaseResult* unc = pc.find(c->result.plant, "uncontrolled");
         ASSERT_NE(unc, nullptr);
         const ControlRates r = case_rates(*unc, *c, node, s.model.load_hz);
-        EXPECT_NEAR(r.peak_pct, 100.0 * *c->result.nodes.at(node).control_rate, 1e-9) << s.title << " " << c->dir;
+        EXPECT_NEAR(r.peak_pct, 100.0 * *c->result.nodes.at(node).control_rate, kHistoryRatePoints)
+            << s.title << " " << c->dir;
         EXPECT_DOUBLE_EQ(*c->result.uncontrolled_objective, unc->objective());
       }
     }
