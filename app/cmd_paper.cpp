@@ -552,6 +552,61 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     s.plot_nodes.push_back(static_cast<int>(paper.table8.number(r, "node")));
 }
 
+// Sensitivity of the paper's FMPC case to the choices the paper leaves open
+// (docs/reports.md, "What the controlled rate depends on"): the prediction
+// horizon, the damping ratio, the input timing and a saturation limit, one at
+// a time from the study's settings, each run written as `simulate` writes a
+// case, under sensitivity/<parameter>/<value>/. The values the report shows
+// are read from the runs' own records.
+void run_sensitivity(const Structure& s, const std::vector<int>& paper_set, const Log& log) {
+  const fs::path dir = s.dir / kSensitivityDir;
+  const Model& base = s.model();
+  int runs = 0;
+  auto run = [&](const std::string& parameter, const std::string& value, const Model& model, const CaseOptions& options) {
+    const ControlProblem problem(model, problem_options(model));
+    const CaseRun r = run_case(problem, nodal_actuators(model, paper_set), options);
+    CaseInfo info;
+    info.model_path = s.model_path;
+    info.label = "sensitivity: " + parameter + " " + value;
+    const SimulationRecord rec = record_case(problem, r, info);
+    write_simulation((dir / parameter / value).string(), rec);
+    ++runs;
+    return rec;
+  };
+  SimulationRecord unsaturated;
+  for (int np : {5, 10, 20, 30, 50}) {
+    Model m = base;
+    m.control.prediction_horizon = np;
+    m.control.control_horizon = std::min(base.control.control_horizon, np);
+    SimulationRecord rec = run("prediction_horizon", std::to_string(np), m, case_options(m));
+    if (np == base.control.prediction_horizon) unsaturated = std::move(rec);
+  }
+  if (base.damping.type == Damping::Type::Rayleigh && !base.damping.direct)
+    for (const auto& [ratio, name] : {std::pair<double, const char*>{0.005, "0.005"}, {0.01, "0.01"}, {0.02, "0.02"},
+                                     {0.05, "0.05"}}) {
+      Model m = base;
+      m.damping.ratio = ratio;
+      run("damping_ratio", name, m, case_options(m));
+    }
+  for (InputTiming t : {InputTiming::Hold, InputTiming::NextSample}) {
+    Model m = base;
+    m.control.input_timing = t;
+    run("input_timing", input_timing_name(t), m, case_options(m));
+  }
+  // A limit at a fraction of the unsaturated run's largest actuator force
+  // (the models set none; the paper gives none for these runs).
+  double peak = 0.0;
+  for (const auto& a : unsaturated.result.actuators) peak = std::max(peak, a.peak);
+  if (peak > 0.0 && std::isfinite(peak))
+    for (const auto& [fraction, name] : {std::pair<double, const char*>{0.5, "0.5"}, {0.25, "0.25"}}) {
+      CaseOptions o = case_options(base);
+      o.saturation = SaturationMode::Clip;
+      o.limit_N = fraction * peak;
+      run("saturation", name, base, o);
+    }
+  log(s.model().name + ": " + std::to_string(runs) + " sensitivity runs of the paper's FMPC case");
+}
+
 // "Linear model vs the structure" (docs/reports.md): the paper's FMPC case
 // and the AFSA-best case, with the uncontrolled baseline, on the linear model
 // and on the nonlinear plant, both from the settled prestress. A settle or a
@@ -754,6 +809,9 @@ int run_paper(const PaperOptions& given) {
   });
   nlohmann::json tied = nlohmann::json::object();
   run_tower(*structures[2], plan, assets.paper, log, timings, seeds, tied);
+  timings.run("sensitivity of the paper's FMPC case", [&] {
+    for (const Structure* s : structures) run_sensitivity(*s, reports::paper_actuators(s->role, assets.paper), log);
+  });
   timings.run("linear model vs the structure", [&] {
     for (const Structure* s : structures) run_plant_comparison(*s, reports::paper_actuators(s->role, assets.paper), log);
   });

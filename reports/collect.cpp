@@ -87,13 +87,29 @@ std::vector<fs::path> run_folders(const fs::path& root) {
   consider(root);
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
     if (!it->is_directory()) continue;
-    if (it->path().filename() == kFramesDir || it->path().filename() == kPlantComparisonDir) {
+    if (it->path().filename() == kFramesDir || it->path().filename() == kPlantComparisonDir ||
+        it->path().filename() == kSensitivityDir) {
       it.disable_recursion_pending();
       continue;
     }
     consider(it->path());
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+// sensitivity/<parameter>/<value>/ runs, by parameter then folder name
+// (the runs' values are read from their records).
+std::vector<StructureReport::SensitivityRun> read_sensitivity_runs(const fs::path& root) {
+  std::vector<StructureReport::SensitivityRun> out;
+  if (!fs::is_directory(root)) return out;
+  std::vector<fs::path> folders;
+  for (const auto& parameter : fs::directory_iterator(root))
+    if (parameter.is_directory())
+      for (const auto& value : fs::directory_iterator(parameter.path()))
+        if (fs::exists(value.path() / kResultFile)) folders.push_back(value.path());
+  std::sort(folders.begin(), folders.end());
+  for (const auto& f : folders) out.push_back({f.parent_path().filename().string(), read_case(f.string(), false)});
   return out;
 }
 
@@ -198,6 +214,7 @@ struct Collector {
       add_runs(sdir, dir, &s);
       if (fs::exists(sdir / kPlantComparisonDir / kPlantComparisonFile))
         s.plant_comparison = read_plant_comparison_runs((sdir / kPlantComparisonDir).string());
+      s.sensitivity = read_sensitivity_runs(sdir / kSensitivityDir);
       if (!e.primary_case.empty()) {
         s.primary_folder = e.primary_case;
         bool found = false;

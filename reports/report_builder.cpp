@@ -16,6 +16,7 @@
 #include "reports/paper_glossary.hpp"
 #include "reports/paper_verdict.hpp"
 #include "reports/placement_baselines.hpp"
+#include "reports/sensitivity.hpp"
 #include "reports/plant_comparison_table.hpp"
 #include "reports/reconstruction_gap.hpp"
 #include "reports/player_frames.hpp"
@@ -678,7 +679,10 @@ class Page {
                         td(fixed(o.best_objective(), 4), "num"), td(fixed(exhaustive_for(st, o), 4), "num"),
                         td(std::to_string(o.result.convergence_step), "num"), td(std::to_string(o.evaluations()), "num"),
                         td(fixed(o.result.wall_time_s, 2), "num")});
-    s += t.to_html();
+    // A long list of searches (the tower's Table 10 seeds) opens on demand.
+    s += t.body.size() > 3 ? collapsed("Show every search (" + std::to_string(t.body.size()) + ")") + t.to_html() +
+                                 "</details>"
+                           : t.to_html();
     int k = 0;
     for (const auto& o : st.optimizations)
       if (has_baselines(o))
@@ -880,6 +884,27 @@ class Page {
            view3d_html(id, st.title, titles, selected, view["scale"].get<double>(), rate) + "</section>\n";
   }
 
+  // The controlled gaps: the headline rate under the choices the paper
+  // leaves open, one changed at a time (reports/sensitivity.hpp).
+  std::string sensitivity_part() {
+    if (!has_sensitivity(in_)) return "";
+    std::string s = section_open("sensitivity", "What the controlled rate depends on", 2);
+    s += "<p>The paper does not give every setting of its controller and plant. Each of these runs changes one of "
+         "them from the study's and repeats the paper's FMPC case on the linear model:</p><ul>";
+    for (const auto& line : sensitivity_sentences(in_, assets_.paper)) s += "<li>" + escape_html(line) + "</li>";
+    s += "</ul><div class=\"chart-grid\">";
+    bool first = true;
+    for (const char* parameter : {"prediction_horizon", "damping_ratio"}) {
+      ChartSpec c = sensitivity_chart(next_id("chart"), in_, assets_.paper, parameter);
+      if (c.series.empty()) continue;
+      s += chart(c, first ? "Peak control rate of each structure's headline node; the other settings as the study's."
+                          : "");
+      first = false;
+    }
+    s += "</div>" + sensitivity_table(in_, assets_.paper, "sensitivity-table").to_html();
+    return s + "</section>\n";
+  }
+
   std::string paper_tables() {
     std::string s = section_open("paper-tables", "The paper's tables beside ours", 1);
     s += "<p>Each table is headed with the paper's table number; for every quantity the paper's value, ours and the "
@@ -889,6 +914,7 @@ class Page {
     s += section_open("reconstruction-gap", "What the gaps come from", 2);
     s += reconstruction_gap_table(gaps, "reconstruction-gap-table").to_html();
     s += gaps_html(gaps, {kRoleStandardBeam, kRoleClusteredBeam, kRoleTower}, true) + "</section>\n";
+    s += sensitivity_part();
     const HtmlTable tables[] = {table4(in_, assets_.paper), table5(in_, assets_.paper), table8(in_, assets_.paper),
                                 table10(in_, assets_.paper), table11(in_, assets_.paper)};
     const char* ids[] = {"table-4", "table-5", "table-8", "table-10", "table-11"};

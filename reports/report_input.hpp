@@ -52,6 +52,13 @@ struct StructureReport {
   // A study's "linear model vs the structure" runs (plant_comparison.hpp);
   // kept out of `cases`, which are all on the model's own prestress.
   std::optional<PlantComparison> plant_comparison;
+  // A study's sensitivity runs of the paper's FMPC case, one parameter
+  // changed at a time (sensitivity/<parameter>/<value>/); kept out of `cases`.
+  struct SensitivityRun {
+    std::string parameter;  // prediction_horizon, damping_ratio, input_timing, saturation
+    CaseResult run;         // read without its history
+  };
+  std::vector<SensitivityRun> sensitivity;
 
   int uncontrolled_case() const;  // index of the first controller "none" case, -1 if none
   // First FMPC case with exactly these actuators (labels, any order), -1 if none.

@@ -16,6 +16,8 @@ inline constexpr const char* kPictureFile = "model.png";
 inline constexpr const char* kFramesDir = "frames";
 inline constexpr const char* kSpecFile = "spec.json";
 inline constexpr const char* kPlantComparisonDir = "linear_vs_structure";
+// The paper study's sensitivity runs: <structure>/sensitivity/<parameter>/<value>/.
+inline constexpr const char* kSensitivityDir = "sensitivity";
 inline constexpr const char* kPlantComparisonFile = "comparison.json";
 
 }  // namespace tensegrity

@@ -4,6 +4,7 @@
 #include "browser_check.hpp"
 #include "study_checks.hpp"
 #include "reports/collect.hpp"
+#include "reports/headline.hpp"
 #include "reports/html.hpp"
 #include "reports/report_builder.hpp"
 #include "solver/io/optimize_files.hpp"
@@ -127,6 +128,28 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     }
   EXPECT_TRUE(certified);
   EXPECT_TRUE(in.metadata["timings_s"].contains("optimize: Table 11"));
+  // Sensitivity: the run at the study's own settings is the study's paper
+  // FMPC case again (a second code path to the same closed loop); the other
+  // horizons differ from it.
+  for (const auto& st : in.structures) {
+    const int k = st.fmpc_case(paper_actuators(st.paper_role, load_paper_tables(source_dir() + "/assets/paper-tables")));
+    ASSERT_GE(k, 0) << st.title;
+    const auto& study_case = st.cases[k].result;
+    int same = 0, horizons = 0;
+    for (const auto& r : st.sensitivity) {
+      if (r.parameter != "prediction_horizon") continue;
+      ++horizons;
+      ASSERT_TRUE(r.run.result.fmpc && study_case.fmpc) << st.title;
+      if (r.run.result.fmpc->prediction_horizon == study_case.fmpc->prediction_horizon) {
+        ++same;
+        EXPECT_DOUBLE_EQ(r.run.result.objective, study_case.objective) << st.title;
+      } else {
+        EXPECT_NE(r.run.result.objective, study_case.objective) << st.title << " " << r.run.dir;
+      }
+    }
+    EXPECT_EQ(horizons, 5) << st.title;
+    EXPECT_EQ(same, 1) << st.title;
+  }
   // Verdict first: the headline, the findings and the linear model vs the
   // structure, each against the result files.
   expect_headlines_match_result_files(in);
@@ -161,7 +184,8 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
   check.report = (out / "report.html").string();
   check.sections = {"summary", "structure-standard-tensegrity-cantilever-beam",
                     "structure-six-layer-clustered-tensegrity-tower-figures-8-9", "paper-tables",
-                    "reconstruction-gap", "table-4", "table-5", "table-8", "table-10", "table-11", "metadata"};
+                    "reconstruction-gap", "sensitivity", "table-4", "table-5", "table-8", "table-10", "table-11",
+                    "metadata"};
   check.min_charts = 24;
   check.min_players = 3;
   check.min_views = 3;
