@@ -151,6 +151,23 @@ TEST(SweepCli, TheBundledExampleRunsAndEachPointIsWhatRunWrites) {
   EXPECT_NE(page.find("prediction_horizon = 20, saturation_N = 5000"), std::string::npos);
 }
 
+// Every sweep the repository ships runs with every point done (a failed
+// point exits 1): a bundled example that fails teaches the wrong thing.
+TEST(SweepCli, EveryBundledExampleRunsWithEveryPointDone) {
+  int examples = 0;
+  for (const auto& e : fs::directory_iterator(kSource + "/examples/sweeps")) {
+    if (e.path().extension() != ".json") continue;
+    ++examples;
+    const fs::path out = scratch_path("sweep_example", e.path().stem().string());
+    fs::remove_all(out);
+    const auto r = run_cli("sweep '" + e.path().string() + "' --json --out '" + out.string() + "' 2>&1");
+    EXPECT_EQ(r.status, 0) << e.path() << "\n" << r.out;
+    EXPECT_TRUE(fs::exists(out / "sweep.csv")) << e.path();
+    fs::remove_all(out);
+  }
+  EXPECT_GE(examples, 2);
+}
+
 TEST(SweepCli, BadSweepsAreRefusedWithExitTwoNamingThePlace) {
   const fs::path dir = scratch_path("sweep", "refusals");
   fs::remove_all(dir);
