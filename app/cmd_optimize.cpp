@@ -42,6 +42,8 @@ struct OptimizeFlags {
   int node = 0;
   long evaluations = 1000;
   bool compare = false;
+  std::string store;
+  bool no_store = false;
   OutputStyle output;
 };
 
@@ -95,6 +97,8 @@ SearchSpec search_spec(const OptimizeFlags& f) {
   if (!f.verify.empty() && f.verify != "nonlinear")
     throw ModelError(kCommandLine, "--verify", "'" + f.verify + "' is not nonlinear (the only plant to verify on)");
   s.verify_nonlinear = !f.verify.empty();
+  if (f.no_store) s.store = "";
+  else if (!f.store.empty()) s.store = f.store;
   return s;
 }
 
@@ -211,6 +215,7 @@ RegisterCommand reg(
       sub.add_flag("--require-stable,!--no-require-stable", s.require_stable,
                    "Rate a placement whose nominal FMPC closed loop is unstable (spectral radius > 1) +inf without "
                    "its run, and fail (exit 1) when none is stable (default on)");
+      add_store_flags(sub, o->store, o->no_store, s.reuse_store);
       sub.add_option("--verify-count", s.verify_count, "How many of the best placements --verify re-evaluates")
           ->check(WholeNumber(1, 100000))
           ->capture_default_str();

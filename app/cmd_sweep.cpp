@@ -23,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct SweepFlags {
-  std::string sweep, out, shard;
-  bool allow_large = false, list = false;
+  std::string sweep, out, shard, store;
+  bool allow_large = false, list = false, no_store = false, reuse_store = false;
   OutputStyle output;
 };
 
@@ -90,6 +90,9 @@ int run_sweep_command(const SweepFlags& f) {
   o.out = f.out;
   o.allow_large = f.allow_large;
   if (!f.shard.empty()) o.shard = parse_shard(f.shard);
+  if (f.no_store) o.store = "";
+  else if (!f.store.empty()) o.store = f.store;
+  o.reuse_store = f.reuse_store;
   o.progress.warning = [](const std::string& line) { std::cerr << line << "\n"; };
   if (f.output.progress()) {
     o.progress.note = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -113,12 +116,16 @@ int run_sweep_command(const SweepFlags& f) {
     j["out"] = f.out;
     j["files"] = {{"sweep", json_file}, {"table", csv}};
     j["seconds"] = r.seconds;
+    if (!run.store.is_null()) j["store"] = run.store;
     print_json(j);
   } else if (f.output.text()) {
     std::printf("sweep: %zu point(s)%s: %zu done (%zu run, %zu already done), %zu failed (%.2f s)\n", r.points.size(),
                 r.shard ? (" of " + std::to_string(r.point_count) + " (shard " + r.shard->text() + ")").c_str() : "",
                 r.count(PointStatus::Done), run.ran - r.count(PointStatus::Failed), run.reused,
                 r.count(PointStatus::Failed), r.seconds);
+    if (!run.store.is_null())
+      std::printf("store %s: %ld value(s) read, %ld computed\n", run.store["path"].get<std::string>().c_str(),
+                  run.store["values_read"].get<long>(), run.store["values_computed"].get<long>());
     std::printf("wrote %s and %s\n", json_file.c_str(), csv.c_str());
   }
   return r.count(PointStatus::Failed) ? kExitCheckFailed : kExitOk;
@@ -136,6 +143,7 @@ RegisterCommand reg_sweep(
                      "join the parts with `tensegrity merge`");
       sub.add_flag("--allow-large", o->allow_large,
                    "Run a sweep of more than " + std::to_string(kSweepPointLimit) + " points");
+      add_store_flags(sub, o->store, o->no_store, o->reuse_store);
       o->output.add(sub);
       return [o] { return run_sweep_command(*o); };
     },

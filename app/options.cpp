@@ -134,4 +134,13 @@ PrestressMode parse_prestress_flag(const std::string& text) {
   return m;
 }
 
+void add_store_flags(CLI::App& sub, std::string& store, bool& no_store, bool& reuse_store) {
+  auto* path = sub.add_option("--store", store,
+                              "The evaluation store (SQLite): values computed once and read back by a resumed or a "
+                              "later run (default: store.sqlite in the output folder; docs/store-format.md)");
+  sub.add_flag("--no-store", no_store, "Keep computed values in memory only (no store file)")->excludes(path);
+  sub.add_flag("--reuse-store", reuse_store,
+               "Use a store written by another program version or for another model (refused otherwise)");
+}
+
 }  // namespace tensegrity::app

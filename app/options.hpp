@@ -53,4 +53,8 @@ PrestressMode parse_prestress_flag(const std::string& text);
 // A finite number.
 double parse_number_flag(const char* flag, const std::string& text);
 
+// --store PATH, --no-store and --reuse-store (optimize, sweep: the
+// evaluation store, docs/store-format.md).
+void add_store_flags(CLI::App& sub, std::string& store, bool& no_store, bool& reuse_store);
+
 }  // namespace tensegrity::app

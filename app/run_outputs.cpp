@@ -9,6 +9,7 @@
 #include "solver/io/optimize_files.hpp"
 #include "solver/io/result_files.hpp"
 #include "solver/io/spec_file.hpp"
+#include "solver/store/run_store.hpp"
 #include "solver/study/study.hpp"
 
 #include <chrono>
@@ -313,15 +314,29 @@ int run_search_spec(const SearchSpec& spec, const std::string& out, const Output
     }
     (*bar)(done, total, best);
   };
-  const SearchRecord r = optimize(spec, progress);
+  // The study first: bad input is refused before the output folder or its store is made.
+  SearchStudy study(spec, progress);
+  const std::unique_ptr<store::EvaluationStore> st =
+      store::open_run_store(spec.store, spec.reuse_store, out, {spec.model}, spec.origin.place("store"));
+  study.persist_in(st.get());
+  const SearchRecord r = study.run(spec, nullptr, progress);
   if (r.verification && !output.json && !output.quiet)
     std::printf("nonlinear check of the %zu best: the linear best is %s on the structure (rank correlation %.3f)\n",
                 r.verification->placements.size(), r.verification->best_holds ? "also the best" : "NOT the best",
                 r.verification->spearman);
   write_optimize_file(out, r);
   write_spec_file((fs::path(out) / kSpecFile).string(), spec);
-  if (output.json) print_json(search_summary(spec, r, out));
-  else if (!output.quiet) print_search(r);
+  if (output.json) {
+    nlohmann::json j = search_summary(spec, r, out);
+    if (st) j["store"] = store::store_summary(*st);
+    print_json(j);
+  } else if (!output.quiet) {
+    print_search(r);
+    if (st) {
+      const store::StoreCounts c = st->counts();
+      std::printf("store %s: %ld value(s) read, %ld computed\n", st->path().c_str(), c.values_read, c.values_computed);
+    }
+  }
   return kExitOk;
 }
 

@@ -19,7 +19,7 @@ MAIN_PACKAGES=(
   libeigen3-dev libceres-dev libspectra-dev
   libcli11-dev nlohmann-json3-dev libboost-dev
   libosmesa6-dev libgl-dev libegl-dev mesa-common-dev libisal-dev fonts-dejavu-core
-  libimgui-dev libstb-dev libwebp-dev libssl-dev
+  libimgui-dev libstb-dev libwebp-dev libssl-dev libsqlite3-dev
   nodejs
 )
 # The test suites and benchmarks (GoogleTest, Google Benchmark, Boost's graph

@@ -10,9 +10,16 @@ endif()
 # Boost.Math (header-only): normal quantiles for the scenario draws, the
 # binomial (Clopper-Pearson) bounds of the robust placement.
 find_package(Boost 1.74 REQUIRED)
+# The evaluation store (solver/store/): SQLite (libsqlite3-dev), keyed by
+# SHA-256 (OpenSSL's libcrypto, libssl-dev).
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SOLVER_CRYPTO REQUIRED IMPORTED_TARGET libcrypto)
 add_library(tensegrity_solver STATIC ${SOLVER_SOURCES})
 target_include_directories(tensegrity_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tensegrity_solver
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE Ceres::ceres Boost::headers)
+  PRIVATE Ceres::ceres Boost::headers SQLite::SQLite3 PkgConfig::SOLVER_CRYPTO)
+# The program version a store records (solver/store/evaluation_store.cpp).
+target_compile_definitions(tensegrity_solver PRIVATE TENSEGRITY_VERSION="${PROJECT_VERSION}")
 tensegrity_unity_build(tensegrity_solver)

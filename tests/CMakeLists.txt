@@ -27,7 +27,7 @@ function(tensegrity_test_suite name dir)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${cost})
 endfunction()
-set(TENSEGRITY_LONG_SUITES report_tests hardening_tests sweep_tests)
+set(TENSEGRITY_LONG_SUITES report_tests hardening_tests sweep_tests store_tests)
 
 tensegrity_test_suite(solver_tests solver tensegrity_solver)
 tensegrity_test_suite(control_tests control tensegrity_solver)
@@ -54,6 +54,9 @@ tensegrity_test_suite(study_tests study tensegrity_solver)
 tensegrity_test_suite(app_tests app tensegrity_solver)
 # Parameter sweeps: the sweep document, its points, shards, merge and resume.
 tensegrity_test_suite(sweep_tests sweep tensegrity_solver)
+# The evaluation store (SQLite): the library, and the CLI killed, resumed and run twice at once.
+find_package(SQLite3 REQUIRED)
+tensegrity_test_suite(store_tests store tensegrity_solver SQLite::SQLite3)
 
 # The model schema against the loader (python3-jsonschema; skipped without it).
 add_test(NAME ModelSchema.AgreesWithTheLoaderOnBothVersions

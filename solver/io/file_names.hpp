@@ -15,6 +15,8 @@ inline constexpr const char* kAnimationFileName = "animation.json";
 inline constexpr const char* kPictureFile = "model.png";
 inline constexpr const char* kFramesDir = "frames";
 inline constexpr const char* kSpecFile = "spec.json";
+// The evaluation store of an optimize or sweep folder (solver/store/).
+inline constexpr const char* kStoreFile = "store.sqlite";
 inline constexpr const char* kPlantComparisonDir = "linear_vs_structure";
 inline constexpr const char* kPlantComparisonFile = "comparison.json";
 

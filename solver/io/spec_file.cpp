@@ -78,7 +78,7 @@ const std::vector<std::string>& spec_fields(const std::string& kind) {
                              "congestion", "stall_generations", "seed", "threads", "evaluations", "max_evaluations",
                              "compare", "verify", "verify_count", "require_stable", "enumeration_limit", "robust",
                              "scenarios", "test_scenarios", "uncertainty", "uncertainty_seed", "tau", "confidence",
-                             "surrogate"});
+                             "surrogate", "store", "reuse_store"});
   static const std::vector<std::string> none;
   return kind == "check" ? check : kind == "simulate" ? simulate : kind == "optimize" ? optimize : none;
 }
@@ -229,6 +229,14 @@ SearchSpec search_from(const Fields& f, const std::string& file) {
   s.tau = f.number("tau");
   s.confidence = f.number("confidence").value_or(s.confidence);
   s.surrogate = f.word("surrogate").value_or(s.surrogate);
+  if (f.has("store")) {
+    const nlohmann::json& v = f.j["store"];
+    if (v.is_boolean() && !v.get<bool>()) s.store = "";
+    else if (!v.is_string() || v.get<std::string>().empty())
+      f.r.fail("store", "must be a file path or false (no store)");
+    else s.store = v.get<std::string>();
+  }
+  s.reuse_store = f.flag("reuse_store").value_or(s.reuse_store);
   return s;
 }
 
@@ -296,6 +304,8 @@ nlohmann::json to_json(const SearchSpec& s) {
   put(j, "tau", s.tau);
   j["confidence"] = s.confidence;
   j["surrogate"] = s.surrogate;
+  if (s.store) j["store"] = s.store->empty() ? nlohmann::json(false) : nlohmann::json(*s.store);
+  if (s.reuse_store) j["reuse_store"] = true;
   return j;
 }
 

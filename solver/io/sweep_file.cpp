@@ -148,6 +148,8 @@ SweepSpec sweep_from_json(const nlohmann::json& j, const std::string& file) {
 
 SweepSpec read_sweep_file(const std::string& path) { return sweep_from_json(read_json_file(path), path); }
 
+nlohmann::json to_json(const PointFigures& figures, const std::string& kind) { return figures_json(figures, kind); }
+
 nlohmann::json to_json(const SweepRecord& rec) {
   nlohmann::json j;
   write_format(j, kSweepResultsFormat, kSweepResultsVersion);

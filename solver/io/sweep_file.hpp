@@ -32,6 +32,8 @@ SweepSpec sweep_from_json(const nlohmann::json& j, const std::string& file);
 SweepSpec read_sweep_file(const std::string& path);
 
 nlohmann::json to_json(const SweepRecord& record);
+// A point's key figures as sweep.json holds them (`kind`: the base's).
+nlohmann::json to_json(const PointFigures& figures, const std::string& kind);
 SweepRecord sweep_record_from_json(const nlohmann::json& j, const std::string& file);
 // DIR/sweep.json and DIR/sweep.csv (DIR must exist).
 void write_sweep_results(const std::string& dir, const SweepRecord& record);

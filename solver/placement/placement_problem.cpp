@@ -57,12 +57,12 @@ RunResult PlacementProblem::run(const placement::Placement& slots) const {
   return problem_->run_slots(slots, case_);
 }
 
-double PlacementProblem::operator()(const placement::Placement& slots) const {
+PlacementProblem::Evaluation PlacementProblem::evaluate(const placement::Placement& slots) const {
   const RunResult r = run(slots);
   if (r.unstable) ++*unstable_;
-  if (!r.finite) return std::numeric_limits<double>::infinity();
-  if (spec_.kind == PlacementObjectiveSpec::Kind::NodeMax) return r.max_abs[node_row_];
-  return r.objective;  // eq. 40
+  if (!r.finite) return {std::numeric_limits<double>::infinity(), r.unstable};
+  if (spec_.kind == PlacementObjectiveSpec::Kind::NodeMax) return {r.max_abs[node_row_], r.unstable};
+  return {r.objective, r.unstable};  // eq. 40
 }
 
 }  // namespace tensegrity

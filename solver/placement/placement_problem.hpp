@@ -47,7 +47,16 @@ class PlacementProblem {
   std::vector<std::string> labels(const placement::Placement& slots) const;
   // The objective of a placement of slots; +infinity if the loop diverged.
   // The empty placement is the uncontrolled structure.
-  double operator()(const placement::Placement& slots) const;
+  double operator()(const placement::Placement& slots) const { return evaluate(slots).value; }
+  // The same and whether the placement was rated unstable (require_stable).
+  struct Evaluation {
+    double value = 0.0;
+    bool unstable = false;
+  };
+  Evaluation evaluate(const placement::Placement& slots) const;
+  // Counts a placement rated unstable without evaluating it here (its value
+  // read from the evaluation store), so that unstable_count() is the same.
+  void note_unstable() const { ++*unstable_; }
   RunResult run(const placement::Placement& slots) const;
 
   const PlacementObjectiveSpec& spec() const { return spec_; }

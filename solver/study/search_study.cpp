@@ -10,6 +10,8 @@
 #include "solver/placement/search_summary.hpp"
 #include "solver/study/analysis_setup.hpp"
 #include "solver/study/robust_setup.hpp"
+#include "solver/store/content_hash.hpp"
+#include "solver/store/store_keys.hpp"
 #include "solver/study/study.hpp"
 #include "solver/uncertainty/robust.hpp"
 #include "solver/uncertainty/robust_summary.hpp"
@@ -191,9 +193,25 @@ SearchStudy::SearchStudy(const SearchSpec& spec, const StudyProgress& progress) 
 
 SearchStudy::~SearchStudy() = default;
 
+void SearchStudy::persist_in(store::EvaluationStore* s) {
+  persistent_ = s;
+  if (!s) return;
+  model_sha256_ = store::file_sha256(base_.model, limits::kMaxModelFileBytes);
+  nominal_context_ = s->context(store::nominal_context(base_, model_sha256_));
+}
+
 std::unique_ptr<EvaluationCache> SearchStudy::new_store() const {
   const PlacementProblem& p = *problem_;
-  return std::make_unique<EvaluationCache>([&p](const Placement& x) { return p(x); });
+  if (!persistent_) return std::make_unique<EvaluationCache>([&p](const Placement& x) { return p(x); });
+  return std::make_unique<EvaluationCache>(store::through_store(
+      *persistent_, nominal_context_, [&p](const Placement& x) { return store::placement_key(p.labels(x)); },
+      [&p](const Placement& x) {
+        const PlacementProblem::Evaluation e = p.evaluate(x);
+        return store::StoredValue{e.value, e.unstable};
+      },
+      [&p](const store::StoredValue& v) {
+        if (v.unstable) p.note_unstable();  // as if evaluated here: the record's count of unstable placements
+      }));
 }
 
 SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, const StudyProgress& progress) const {
@@ -256,10 +274,20 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   std::unique_ptr<ThreadPool> scenario_threads = training ? std::make_unique<ThreadPool>(threads) : nullptr;
   ThreadPool* scenario_pool = nullptr;
   std::unique_ptr<EvaluationCache> robust_store;
-  if (training)
-    robust_store = std::make_unique<EvaluationCache>([&](const Placement& p) {
+  if (training) {
+    Objective robust_f = [&](const Placement& p) {
       return uncertainty::criterion_value(*criterion, training->values(p, scenario_pool));
-    });
+    };
+    if (persistent_) {
+      const std::string u_sha = spec.uncertainty ? store::file_sha256(*spec.uncertainty, limits::kMaxModelFileBytes) : "";
+      const auto context = persistent_->context(store::robust_context(spec, model_sha256_, u_sha));
+      const PlacementProblem& pp = *problem_;
+      robust_f = store::through_store(
+          *persistent_, context, [&pp](const Placement& x) { return store::placement_key(pp.labels(x)); },
+          [robust_f](const Placement& x) { return store::StoredValue{robust_f(x), false}; });
+    }
+    robust_store = std::make_unique<EvaluationCache>(robust_f);
+  }
   EvaluationCache& shared = training ? *robust_store : nominal_store;
   const Objective nominal_f = [&nominal_store](const Placement& p) { return nominal_store(p); };
   Placement nominal_greedy;  // a robust greedy-swap's start
@@ -419,6 +447,7 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
         verify_on_nonlinear(*problem_, nominal_store.best(spec.verify_count), state_->rest_lengths);
     out.verification = verification_record(v, state_->mode);
   }
+  if (persistent_) persistent_->commit();  // a finished search's values are in the file
   return out;
 }
 

@@ -42,7 +42,7 @@ bool SearchSpec::operator==(const SearchSpec& o) const {
          a.enumeration_limit == b.enumeration_limit && a.robust == b.robust && a.scenarios == b.scenarios &&
          a.test_scenarios == b.test_scenarios && a.uncertainty == b.uncertainty &&
          a.uncertainty_seed == b.uncertainty_seed && a.tau == b.tau && a.confidence == b.confidence &&
-         a.surrogate == b.surrogate;
+         a.surrogate == b.surrogate && a.store == b.store && a.reuse_store == b.reuse_store;
 }
 
 }  // namespace tensegrity

@@ -121,6 +121,12 @@ struct SearchSpec {
   // its run (it would diverge, or drift away after the run's end); when none
   // is stable the search fails. Off: every placement is rated on its run.
   bool require_stable = true;
+  // The persistent evaluation store (docs/store-format.md): values computed
+  // once, read back by a resumed or a later search. Absent: store.sqlite in
+  // the output folder; "": none. reuse_store: accept a store of another
+  // program version or model.
+  std::optional<std::string> store;
+  bool reuse_store = false;
   SpecOrigin origin;
   bool operator==(const SearchSpec& o) const;
 };

@@ -28,6 +28,10 @@
 
 namespace tensegrity {
 
+namespace store {
+class EvaluationStore;
+}
+
 // Progress of long work, for displays only; every member may be empty.
 struct StudyProgress {
   std::function<void(long, long)> steps;  // (steps done, steps) of a run
@@ -99,9 +103,17 @@ class SearchStudy {
   const PrestressState& state() const { return *state_; }
   // A store of objectives computed on this study's problem.
   std::unique_ptr<placement::EvaluationCache> new_store() const;
+  // From now on every value this study's searches need (nominal objectives,
+  // robust criteria) is read from `store` when there, else computed once and
+  // written to it (solver/store/); nullptr: in memory only. The store
+  // outlives the study's searches.
+  void persist_in(store::EvaluationStore* store);
 
  private:
   SearchSpec base_;
+  store::EvaluationStore* persistent_ = nullptr;
+  std::int64_t nominal_context_ = 0;
+  std::string model_sha256_;
   std::unique_ptr<Model> model_;  // as loaded, with the spec's overrides (the scenarios' base)
   ProblemOptions options_;
   std::unique_ptr<PrestressState> state_;

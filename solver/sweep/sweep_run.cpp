@@ -7,7 +7,11 @@
 #include "solver/io/spec_file.hpp"
 #include "solver/io/sweep_file.hpp"
 #include "solver/model/input_file.hpp"
+#include "solver/model/limits.hpp"
 #include "solver/model/model.hpp"
+#include "solver/store/content_hash.hpp"
+#include "solver/store/run_store.hpp"
+#include "solver/store/store_keys.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -62,7 +66,8 @@ PointRecord pending(const SweepPoint& p) {
 // One study and the points it runs, each written to its staged folder.
 class StudyRunner {
  public:
-  StudyRunner(const SweepSpec& sweep, const SweepRunOptions& o) : sweep_(sweep), o_(o) {}
+  StudyRunner(const SweepSpec& sweep, const SweepRunOptions& o, store::EvaluationStore* store)
+      : sweep_(sweep), o_(o), store_(store) {}
 
   // Runs `point` (building the study when its key changed).
   PointRecord run(const SweepPoint& point) {
@@ -76,7 +81,10 @@ class StudyRunner {
         setup_error_.clear();
         try {
           if (const auto* c = std::get_if<CaseSpec>(&point.spec)) case_ = std::make_unique<CaseStudy>(*c, o_.progress);
-          else search_ = std::make_unique<SearchStudy>(std::get<SearchSpec>(point.spec), o_.progress);
+          else {
+            search_ = std::make_unique<SearchStudy>(std::get<SearchSpec>(point.spec), o_.progress);
+            search_->persist_in(store_);
+          }
         } catch (const ModelError&) {
           throw;
         } catch (const std::exception& e) {
@@ -100,6 +108,7 @@ class StudyRunner {
       write_spec_file((fs::path(folder.path()) / kSpecFile).string(), point.spec);  // last: the point is whole
       folder.commit();
       rec.status = PointStatus::Done;
+      if (store_) store_->put_point(store::point_hash(point.spec, model_sha256(point.spec)), to_json(rec.figures, sweep_.kind));
     } catch (const ModelError& e) {
       throw ModelError(sweep_.file, point_name(sweep_, point), e.what());
     } catch (const std::logic_error&) {
@@ -112,8 +121,17 @@ class StudyRunner {
   }
 
  private:
+  std::string model_sha256(const AnySpec& spec) {
+    const std::string model = std::visit([](const auto& s) { return s.model; }, spec);
+    auto it = sha256_.find(model);
+    if (it == sha256_.end()) it = sha256_.emplace(model, store::file_sha256(model, limits::kMaxModelFileBytes)).first;
+    return it->second;
+  }
+
   const SweepSpec& sweep_;
   const SweepRunOptions& o_;
+  store::EvaluationStore* store_;
+  std::map<std::string, std::string> sha256_;  // model file -> its SHA-256
   std::string key_, setup_error_;
   std::unique_ptr<CaseStudy> case_;
   std::unique_ptr<SearchStudy> search_;
@@ -209,8 +227,14 @@ SweepRun run_sweep(const SweepSpec& sweep, const SweepRunOptions& o) {
   std::stable_sort(todo.begin(), todo.end(), [&group](const SweepPoint* a, const SweepPoint* b) {
     return group.at(a->index) < group.at(b->index);
   });
+  std::unique_ptr<store::EvaluationStore> st;
+  if (!todo.empty()) {
+    std::vector<std::string> models;
+    for (const SweepPoint* p : todo) models.push_back(std::visit([](const auto& s) { return s.model; }, p->spec));
+    st = store::open_run_store(o.store, o.reuse_store, o.out, models, "--store");
+  }
   write_now();
-  StudyRunner runner(sweep, o);
+  StudyRunner runner(sweep, o, st.get());
   try {
     for (const SweepPoint* p : todo) {
       finish(runner.run(*p), false);
@@ -221,6 +245,10 @@ SweepRun run_sweep(const SweepSpec& sweep, const SweepRunOptions& o) {
     throw;
   }
   write_now();
+  if (st) {
+    st->commit();
+    out.store = store::store_summary(*st);
+  }
   return out;
 }
 

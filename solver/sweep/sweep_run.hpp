@@ -1,7 +1,9 @@
 // Running a sweep (docs/sweep-format.md): every point of the sweep (or of
 // one shard of it) through the study layer, each into its own folder
 // DIR/points/NAME with the ordinary result files and its spec.json, then
-// DIR/sweep.json and DIR/sweep.csv. Points that share a model and analysis
+// DIR/sweep.json and DIR/sweep.csv. With a store (solver/store/), the
+// searches of every point read and write its values, so a point stopped in
+// the middle of its search resumes where it was. Points that share a model and analysis
 // share one prepared study (CaseStudy, SearchStudy). A folder of an earlier
 // run is resumed: a point whose folder holds its own spec.json and whole
 // result files is read back, not run again; any other is (re)run. A point
@@ -27,11 +29,17 @@ struct SweepRunOptions {
   // an earlier run, and how many of this run's points are through.
   std::function<void(const PointRecord&, bool reused, std::size_t done, std::size_t total)> point_done;
   double rewrite_every_s = 5.0;  // sweep.json and sweep.csv rewritten at most this often while running
+  // The evaluation store (docs/store-format.md) the points' searches read and
+  // write and each point's key figures go to: absent, DIR/store.sqlite; "":
+  // none. reuse_store: accept one of another program version or model.
+  std::optional<std::string> store;
+  bool reuse_store = false;
 };
 
 struct SweepRun {
   SweepRecord record;
   std::size_t reused = 0, ran = 0;
+  nlohmann::json store;  // store_summary (solver/store/run_store.hpp); null without a store
 };
 
 // Throws ModelError for bad input (the sweep file and its place, --out,
