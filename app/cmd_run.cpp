@@ -5,6 +5,7 @@
 #include "app/options.hpp"
 #include "app/output_style.hpp"
 #include "app/run_outputs.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/io/spec_file.hpp"
 
 #include <memory>
@@ -20,6 +21,8 @@ struct RunFlags {
 
 int run_spec(const RunFlags& f) {
   const AnySpec spec = read_spec_file(f.spec);
+  // Under mpirun only an optimize spec shares its work; any other runs on rank 0.
+  if (!distributed::world().leader() && !std::holds_alternative<SearchSpec>(spec)) return kExitOk;
   return std::visit(
       [&](const auto& s) -> int {
         using T = std::decay_t<decltype(s)>;

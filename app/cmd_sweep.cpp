@@ -6,6 +6,7 @@
 #include "app/command.hpp"
 #include "app/options.hpp"
 #include "app/output_style.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/io/sweep_file.hpp"
 #include "solver/sweep/sweep_merge.hpp"
 #include "solver/sweep/sweep_run.hpp"
@@ -84,7 +85,7 @@ int list_points(const SweepFlags& f, const SweepSpec& sweep) {
 
 int run_sweep_command(const SweepFlags& f) {
   const SweepSpec sweep = read_sweep_file(f.sweep);
-  if (f.list) return list_points(f, sweep);
+  if (f.list) return distributed::world().leader() ? list_points(f, sweep) : kExitOk;
   if (f.out.empty()) throw ModelError(kCommandLine, "--out", "is required (the sweep folder), unless --list");
   SweepRunOptions o;
   o.out = f.out;
@@ -100,6 +101,12 @@ int run_sweep_command(const SweepFlags& f) {
       std::cerr << "sweep: " << done << "/" << total << " " << p.folder << ": "
                 << (reused ? "already done, " : "") << figure_text(p) << "\n";
     };
+  }
+  if (!distributed::world().leader()) {  // a worker rank of mpirun: rank 0 writes and reports
+    o.progress = StudyProgress{};
+    o.point_done = nullptr;
+    run_sweep(sweep, o);
+    return kExitOk;
   }
   const SweepRun run = run_sweep(sweep, o);
   const SweepRecord& r = run.record;

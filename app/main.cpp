@@ -1,5 +1,6 @@
 // The tensegrity CLI: a thin dispatcher over the commands in app/cmd_*.cpp.
 #include "app/command.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/model/input_file.hpp"
 #include "solver/model/model.hpp"
 
@@ -44,7 +45,28 @@ std::pair<std::string, std::string> located_parse_error(const std::string& what)
 
 }  // namespace
 
+namespace {
+
+// The commands that share their work over the ranks of `mpirun -np N`; any
+// other runs on rank 0 alone (the other ranks exit at once).
+bool spreads_over_ranks(const std::string& command) {
+  return command == "optimize" || command == "sweep" || command == "run";
+}
+
+int run_command(int argc, char** argv);
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  tensegrity::distributed::init(&argc, &argv);
+  const int status = run_command(argc, argv);
+  tensegrity::distributed::finalize();
+  return status;
+}
+
+namespace {
+
+int run_command(int argc, char** argv) {
   using namespace tensegrity::app;
   tensegrity::remember_inputs(true);  // no output of a command replaces one of its inputs
   CLI::App cli{"tensegrity: fast model predictive control of standard and clustered tensegrity structures"};
@@ -71,6 +93,9 @@ int main(int argc, char** argv) {
   // The error policy (docs/cli.md): a located input error (file or flag,
   // place, problem) is bad input, exit 2; a broken internal precondition is
   // an internal error, exit 1; any other failure while running, exit 1.
+  const auto& world = tensegrity::distributed::world();
+  if (!world.leader() && !cli.get_subcommands().empty() && !spreads_over_ranks(cli.get_subcommands()[0]->get_name()))
+    return kExitOk;
   try {
     return action ? action() : kExitBadInput;
   } catch (const tensegrity::ModelError& e) {
@@ -84,3 +109,5 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
 }
+
+}  // namespace

@@ -8,6 +8,7 @@
 #include "solver/io/json_file.hpp"
 #include "solver/io/optimize_files.hpp"
 #include "solver/io/result_files.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/io/spec_file.hpp"
 #include "solver/store/run_store.hpp"
 #include "solver/study/study.hpp"
@@ -300,7 +301,29 @@ int run_case_spec(const CaseSpec& spec, const std::string& out, const OutputStyl
   return kExitOk;
 }
 
+namespace {
+
+// A worker rank of `mpirun -np N tensegrity optimize`: the same study built,
+// then placements computed for rank 0 until it is done; nothing printed or
+// written (rank 0 reports a bad input).
+int serve_search(const SearchSpec& spec) {
+  std::unique_ptr<SearchStudy> study;
+  bool ok = true;
+  try {
+    study = std::make_unique<SearchStudy>(spec, StudyProgress{});
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!distributed::all_ready(ok)) return ok ? kExitOk : kExitBadInput;
+  distributed::serve([&study](const std::string& item) { return study->evaluate_item(item); });
+  return kExitOk;
+}
+
+}  // namespace
+
 int run_search_spec(const SearchSpec& spec, const std::string& out, const OutputStyle& output) {
+  const distributed::World& world = distributed::world();
+  if (!world.leader()) return serve_search(spec);
   std::map<SearchMethod, std::unique_ptr<ProgressReporter>> bars;
   StudyProgress progress;
   progress.note = notes(output);
@@ -315,11 +338,28 @@ int run_search_spec(const SearchSpec& spec, const std::string& out, const Output
     (*bar)(done, total, best);
   };
   // The study first: bad input is refused before the output folder or its store is made.
-  SearchStudy study(spec, progress);
-  const std::unique_ptr<store::EvaluationStore> st =
-      store::open_run_store(spec.store, spec.reuse_store, out, {spec.model}, spec.origin.place("store"));
-  study.persist_in(st.get());
-  const SearchRecord r = study.run(spec, nullptr, progress);
+  std::unique_ptr<SearchStudy> study;
+  std::unique_ptr<store::EvaluationStore> st;
+  std::exception_ptr error;
+  try {
+    study = std::make_unique<SearchStudy>(spec, progress);
+    st = store::open_run_store(spec.store, spec.reuse_store, out, {spec.model}, spec.origin.place("store"));
+  } catch (...) {
+    error = std::current_exception();
+  }
+  if (!distributed::all_ready(!error)) {
+    if (error) std::rethrow_exception(error);
+    throw std::runtime_error("optimize: a worker rank could not build the study (does every rank see the same files?)");
+  }
+  // Under mpirun the placements of each block go to the ranks (rank 0 works too).
+  std::unique_ptr<distributed::MpiFarm> farm;
+  if (world.distributed()) {
+    farm = std::make_unique<distributed::MpiFarm>([&study](const std::string& item) { return study->evaluate_item(item); });
+    study->distribute(farm.get());
+  }
+  study->persist_in(st.get());
+  const SearchRecord r = study->run(spec, nullptr, progress);
+  farm.reset();  // the workers stop
   if (r.verification && !output.json && !output.quiet)
     std::printf("nonlinear check of the %zu best: the linear best is %s on the structure (rank correlation %.3f)\n",
                 r.verification->placements.size(), r.verification->best_holds ? "also the best" : "NOT the best",

@@ -20,6 +20,7 @@ MAIN_PACKAGES=(
   libcli11-dev nlohmann-json3-dev libboost-dev
   libosmesa6-dev libgl-dev libegl-dev mesa-common-dev libisal-dev fonts-dejavu-core
   libimgui-dev libstb-dev libwebp-dev libssl-dev libsqlite3-dev
+  libopenmpi-dev openmpi-bin
   nodejs
 )
 # The test suites and benchmarks (GoogleTest, Google Benchmark, Boost's graph

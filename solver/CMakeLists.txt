@@ -20,6 +20,18 @@ target_include_directories(tensegrity_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(tensegrity_solver
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE Ceres::ceres Boost::headers SQLite::SQLite3 PkgConfig::SOLVER_CRYPTO)
+# MPI (optional; libopenmpi-dev): `mpirun -np N tensegrity sweep|optimize`
+# spreads the work over ranks (solver/distributed/); without it one process.
+# Only work_farm.cpp sees mpi.h, so that the other sources compile the same
+# with or without MPI.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  set_source_files_properties(distributed/work_farm.cpp PROPERTIES
+    COMPILE_DEFINITIONS TENSEGRITY_HAVE_MPI=1
+    INCLUDE_DIRECTORIES "${MPI_C_INCLUDE_DIRS}"
+    COMPILE_OPTIONS "${MPI_C_COMPILE_OPTIONS}")
+  target_link_libraries(tensegrity_solver PRIVATE ${MPI_C_LIBRARIES})
+endif()
 # The program version a store records (solver/store/evaluation_store.cpp).
 target_compile_definitions(tensegrity_solver PRIVATE TENSEGRITY_VERSION="${PROJECT_VERSION}")
 tensegrity_unity_build(tensegrity_solver)

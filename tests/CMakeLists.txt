@@ -27,7 +27,7 @@ function(tensegrity_test_suite name dir)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${cost})
 endfunction()
-set(TENSEGRITY_LONG_SUITES report_tests hardening_tests sweep_tests store_tests)
+set(TENSEGRITY_LONG_SUITES report_tests hardening_tests sweep_tests store_tests distributed_tests)
 
 tensegrity_test_suite(solver_tests solver tensegrity_solver)
 tensegrity_test_suite(control_tests control tensegrity_solver)
@@ -57,6 +57,8 @@ tensegrity_test_suite(sweep_tests sweep tensegrity_solver)
 # The evaluation store (SQLite): the library, and the CLI killed, resumed and run twice at once.
 find_package(SQLite3 REQUIRED)
 tensegrity_test_suite(store_tests store tensegrity_solver SQLite::SQLite3)
+# MPI: mpirun -np 3 against one process (skipped without MPI or mpirun).
+tensegrity_test_suite(distributed_tests distributed tensegrity_solver)
 
 # The model schema against the loader (python3-jsonschema; skipped without it).
 add_test(NAME ModelSchema.AgreesWithTheLoaderOnBothVersions

@@ -237,6 +237,7 @@ SearchResult afsa_search(int n, int m, EvaluationCache& cache, const AfsaOptions
     placements[i] = random_placement(rng, n, m);
     swarm.positions[i].assign(placements[i].begin(), placements[i].end());
   }
+  cache.prefetch(placements);
   pool.parallel_for(N, [&](long i) { swarm.objectives[i] = cache(placements[i]); });
   // The bulletin (section 4): the best state ever, updated in fish order.
   auto post = [&](double value, const Placement& p) {

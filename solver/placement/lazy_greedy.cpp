@@ -57,6 +57,7 @@ SearchResult lazy_greedy_search(int n, int m, EvaluationCache& cache, const Lazy
       std::vector<Placement> trials(len);
       std::vector<double> values(len);
       for (size_t i = 0; i < len; ++i) trials[i] = with(current, order[i]);
+      cache.prefetch(trials);
       pool.parallel_for(static_cast<long>(len), [&](long i) { values[i] = cache(trials[i]); });
       for (size_t i = 0; i < len; ++i) {
         const int c = order[i];

@@ -57,9 +57,9 @@ RunResult PlacementProblem::run(const placement::Placement& slots) const {
   return problem_->run_slots(slots, case_);
 }
 
-PlacementProblem::Evaluation PlacementProblem::evaluate(const placement::Placement& slots) const {
+PlacementProblem::Evaluation PlacementProblem::evaluate(const placement::Placement& slots, bool count_unstable) const {
   const RunResult r = run(slots);
-  if (r.unstable) ++*unstable_;
+  if (r.unstable && count_unstable) ++*unstable_;
   if (!r.finite) return {std::numeric_limits<double>::infinity(), r.unstable};
   if (spec_.kind == PlacementObjectiveSpec::Kind::NodeMax) return {r.max_abs[node_row_], r.unstable};
   return {r.objective, r.unstable};  // eq. 40

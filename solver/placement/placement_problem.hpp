@@ -48,12 +48,14 @@ class PlacementProblem {
   // The objective of a placement of slots; +infinity if the loop diverged.
   // The empty placement is the uncontrolled structure.
   double operator()(const placement::Placement& slots) const { return evaluate(slots).value; }
-  // The same and whether the placement was rated unstable (require_stable).
+  // The same and whether the placement was rated unstable (require_stable);
+  // count_unstable false: not counted here (its caller counts it, e.g. rank
+  // 0 of an MPI run for a value computed by any rank).
   struct Evaluation {
     double value = 0.0;
     bool unstable = false;
   };
-  Evaluation evaluate(const placement::Placement& slots) const;
+  Evaluation evaluate(const placement::Placement& slots, bool count_unstable = true) const;
   // Counts a placement rated unstable without evaluating it here (its value
   // read from the evaluation store), so that unstable_count() is the same.
   void note_unstable() const { ++*unstable_; }

@@ -234,6 +234,43 @@ double EvaluationCache::operator()(const Placement& p) {
   return result.get();
 }
 
+void EvaluationCache::prefetch(const std::vector<Placement>& list) {
+  if (!batch_ || list.empty()) return;
+  std::vector<Placement> todo;
+  std::vector<std::promise<double>> promises;
+  for (const Placement& p : list) {
+    for (size_t i = 1; i < p.size(); ++i)
+      if (p[i - 1] >= p[i])
+        throw std::invalid_argument("placement {" + to_string(p) + "} is not sorted and distinct");
+    Shard& shard = shards_[(Hash{}(p) >> 56) % kShards];
+    std::lock_guard<std::mutex> lock(shard.mutex);
+    if (shard.map.count(p)) continue;
+    promises.emplace_back();
+    shard.map.emplace(p, promises.back().get_future().share());
+    todo.push_back(p);
+  }
+  if (todo.empty()) return;
+  evaluations_.fetch_add(static_cast<long>(todo.size()));
+  try {
+    const std::vector<double> values = batch_(todo);
+    if (values.size() != todo.size()) throw std::logic_error("EvaluationCache: a batch returned another count of values");
+    for (size_t i = 0; i < todo.size(); ++i) {
+      const double v = values[i];
+      if (std::isnan(v) || v == -std::numeric_limits<double>::infinity())
+        throw std::runtime_error("the objective of placement {" + to_string(todo[i]) + "} is " + std::to_string(v));
+    }
+    for (size_t i = 0; i < todo.size(); ++i) promises[i].set_value(values[i]);
+  } catch (...) {
+    for (auto& pr : promises) {
+      try {
+        pr.set_exception(std::current_exception());
+      } catch (const std::future_error&) {
+      }
+    }
+    throw;
+  }
+}
+
 // ---------------------------------------------------------------------------
 bool better(double a, const Placement& pa, double b, const Placement& pb) {
   if (pb.empty()) return true;  // nothing yet: even an infeasible placement is a result
@@ -263,6 +300,7 @@ void evaluate_in_blocks(const std::vector<Placement>& list, long block, Evaluati
   const long total = static_cast<long>(list.size());
   for (long start = 0; start < total; start += block) {
     const long end = std::min(total, start + block);
+    cache.prefetch(std::vector<Placement>(list.begin() + start, list.begin() + end));
     pool.parallel_for(end - start, [&](long k) { values[start + k] = cache(list[start + k]); });
     for (long k = start; k < end; ++k)
       if (better(values[k], list[k], r.best_objective, r.best)) {
@@ -345,6 +383,7 @@ SearchResult exhaustive_search(int n, int m, EvaluationCache& cache,
       more = next_combination(p, n);
     }
     std::vector<double> values(list.size());
+    cache.prefetch(list);
     pool.parallel_for(static_cast<long>(list.size()),
                       [&](long k) { values[k] = cache(list[k]); });
     for (size_t k = 0; k < list.size(); ++k)
@@ -421,6 +460,7 @@ SearchResult greedy_search(int n, int m, EvaluationCache& cache, const GreedyOpt
       trials.push_back(std::move(t));
     }
     std::vector<double> values(trials.size());
+    cache.prefetch(trials);
     pool.parallel_for(static_cast<long>(trials.size()),
                       [&](long i) { values[i] = cache(trials[i]); });
     size_t best = 0;
@@ -530,6 +570,7 @@ SearchResult greedy_swap_search(int n, int m, EvaluationCache& cache,
       const size_t len = std::min({swaps.size() - pos, static_cast<size_t>(options.block),
                                    static_cast<size_t>(left)});
       std::vector<double> values(len);
+      cache.prefetch(std::vector<Placement>(swaps.begin() + static_cast<long>(pos), swaps.begin() + static_cast<long>(pos + len)));
       pool.parallel_for(static_cast<long>(len), [&](long k) { values[k] = cache(swaps[pos + k]); });
       for (size_t k = 0; k < len && !improved; ++k)
         if (values[k] < r.best_objective) {  // strictly: a pass always ends

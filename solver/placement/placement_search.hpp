@@ -121,6 +121,17 @@ class EvaluationCache {
   // that diverged) and simply loses every comparison; NaN or -infinity
   // throws std::runtime_error naming the placement.
   double operator()(const Placement& p);
+  // Optional: computes many placements at once (e.g. spread over the ranks
+  // of an MPI run, solver/distributed/), the values in the order given. The
+  // searches hand each parallel block to prefetch() first.
+  using Batch = std::function<std::vector<double>(const std::vector<Placement>&)>;
+  void set_batch(Batch batch) { batch_ = std::move(batch); }
+  bool has_batch() const { return static_cast<bool>(batch_); }
+  // Computes through the batch those of `list` not asked for yet, each
+  // counted as an evaluation exactly as if it had been asked for (lookups
+  // are not counted: the block's own requests come after); a no-op without
+  // a batch. Call from one thread, outside the block's parallel loop.
+  void prefetch(const std::vector<Placement>& list);
   long lookups() const { return lookups_.load(); }
   long evaluations() const { return evaluations_.load(); }
   long cache_hits() const { return lookups() - evaluations(); }
@@ -139,6 +150,7 @@ class EvaluationCache {
     std::unordered_map<Placement, std::shared_future<double>, Hash> map;
   };
   Objective objective_;
+  Batch batch_;
   Shard shards_[kShards];
   std::atomic<long> lookups_{0}, evaluations_{0};
 };

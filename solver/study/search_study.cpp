@@ -1,6 +1,7 @@
 // optimize(SearchSpec): the set-up, guards and searches `tensegrity optimize`
 // had, once; the paper study's searches go through here too.
 #include "solver/control/run_memory.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/mechanics/mechanics.hpp"
 #include "solver/mechanics/run_checks.hpp"
 #include "solver/model/limits.hpp"
@@ -19,6 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -200,7 +203,74 @@ void SearchStudy::persist_in(store::EvaluationStore* s) {
   nominal_context_ = s->context(store::nominal_context(base_, model_sha256_));
 }
 
+namespace {
+
+// A farm item: the placement's slots; its result: the value and whether the loop was rated unstable.
+std::string placement_item(const Placement& p) { return to_string(p); }
+
+Placement item_placement(const std::string& item) {
+  Placement p;
+  std::istringstream in(item);
+  for (int s; in >> s;) p.push_back(s);
+  return p;
+}
+
+std::string value_bytes(const store::StoredValue& v) {
+  std::string b(sizeof(double) + 1, '\0');
+  std::memcpy(b.data(), &v.value, sizeof(double));
+  b[sizeof(double)] = v.unstable ? 1 : 0;
+  return b;
+}
+
+store::StoredValue bytes_value(const std::string& b) {
+  if (b.size() != sizeof(double) + 1) throw std::runtime_error("a worker rank sent a malformed value");
+  store::StoredValue v;
+  std::memcpy(&v.value, b.data(), sizeof(double));
+  v.unstable = b[sizeof(double)] != 0;
+  return v;
+}
+
+}  // namespace
+
+std::string SearchStudy::evaluate_item(const std::string& item) const {
+  const PlacementProblem::Evaluation e = problem_->evaluate(item_placement(item), /*count_unstable=*/false);
+  return value_bytes({e.value, e.unstable});
+}
+
 std::unique_ptr<EvaluationCache> SearchStudy::new_store() const {
+  std::unique_ptr<EvaluationCache> c = stored_objectives();
+  if (!farm_) return c;
+  // A block: what the store holds read, the rest computed through the farm and written.
+  const PlacementProblem& p = *problem_;
+  c->set_batch([&p, farm = farm_, st = persistent_, context = nominal_context_](const std::vector<Placement>& list) {
+    std::vector<double> out(list.size());
+    std::vector<size_t> todo;
+    std::vector<std::string> items, keys(list.size());
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (st) {
+        keys[i] = store::placement_key(p.labels(list[i]));
+        if (const auto v = st->find(context, keys[i])) {
+          if (v->unstable) p.note_unstable();
+          out[i] = v->value;
+          continue;
+        }
+      }
+      todo.push_back(i);
+      items.push_back(placement_item(list[i]));
+    }
+    farm->run(items, [&](size_t k, std::string&& bytes) {
+      const store::StoredValue v = bytes_value(bytes);
+      const size_t i = todo[k];
+      if (v.unstable) p.note_unstable();
+      out[i] = v.value;
+      if (st) st->put(context, keys[i], v);
+    });
+    return out;
+  });
+  return c;
+}
+
+std::unique_ptr<EvaluationCache> SearchStudy::stored_objectives() const {
   const PlacementProblem& p = *problem_;
   if (!persistent_) return std::make_unique<EvaluationCache>([&p](const Placement& x) { return p(x); });
   return std::make_unique<EvaluationCache>(store::through_store(
@@ -298,6 +368,13 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   // counterpart, so that without scatter the two are one search.
   auto run_method = [&](SearchMethod m, EvaluationCache& base, bool robust) {
     EvaluationCache cache([&base](const Placement& p) { return base(p); });
+    if (base.has_batch())  // blocks go on to the store's batch (the farm)
+      cache.set_batch([&base](const std::vector<Placement>& list) {
+        base.prefetch(list);
+        std::vector<double> v;
+        for (const Placement& p : list) v.push_back(base(p));
+        return v;
+      });
     Progress bar;
     if (progress.search && &base == &shared)
       bar = [&progress, m](long d, long t, double b) { progress.search(m, d, t, b); };

@@ -31,6 +31,9 @@ namespace tensegrity {
 namespace store {
 class EvaluationStore;
 }
+namespace distributed {
+class Farm;
+}
 
 // Progress of long work, for displays only; every member may be empty.
 struct StudyProgress {
@@ -108,12 +111,21 @@ class SearchStudy {
   // written to it (solver/store/); nullptr: in memory only. The store
   // outlives the study's searches.
   void persist_in(store::EvaluationStore* store);
+  // From now on the nominal objectives the searches ask for in blocks
+  // (exhaustive, greedy, random, ...) are computed through `farm`
+  // (solver/distributed/: the ranks of an MPI run), each once, those in the
+  // store read; nullptr: on this process's threads.
+  void distribute(distributed::Farm* farm) { farm_ = farm; }
+  // An item of that farm computed (on any rank): a placement's nominal objective.
+  std::string evaluate_item(const std::string& item) const;
 
  private:
   SearchSpec base_;
   store::EvaluationStore* persistent_ = nullptr;
+  distributed::Farm* farm_ = nullptr;
   std::int64_t nominal_context_ = 0;
   std::string model_sha256_;
+  std::unique_ptr<placement::EvaluationCache> stored_objectives() const;
   std::unique_ptr<Model> model_;  // as loaded, with the spec's overrides (the scenarios' base)
   ProblemOptions options_;
   std::unique_ptr<PrestressState> state_;

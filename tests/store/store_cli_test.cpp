@@ -10,6 +10,7 @@
 #include "solver/io/sweep_file.hpp"
 #include "solver/store/evaluation_store.hpp"
 #include "tests/common/cli_run.hpp"
+#include "tests/common/result_json.hpp"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -29,6 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_cli;
 using testing::scratch_path;
+using testing::summary_of;
+using testing::without_timings;
 
 const std::string kSource = TENSEGRITY_SOURCE_DIR;
 const std::string kTower = kSource + "/models/clustered_tower.json";
@@ -38,20 +41,6 @@ fs::path fresh_dir(const std::string& name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-nlohmann::json summary_of(const testing::CliRun& r) {
-  const auto brace = r.out.find('{');
-  if (brace == std::string::npos) return nlohmann::json();
-  return nlohmann::json::parse(r.out.substr(brace));
-}
-
-nlohmann::json without_timings(nlohmann::json j) {
-  if (j.is_object())
-    for (const char* k : {"wall_time_s", "setup_time_s", "plant_setup_s", "elapsed_s", "seconds", "build_s"}) j.erase(k);
-  for (auto& v : j)
-    if (v.is_object() || v.is_array()) v = without_timings(v);
-  return j;
 }
 
 // optimize.json without its timings and the thread count it records.
