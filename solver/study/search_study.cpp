@@ -1,6 +1,7 @@
 // optimize(SearchSpec): the set-up, guards and searches `tensegrity optimize`
 // had, once; the paper study's searches go through here too.
 #include "solver/control/run_memory.hpp"
+#include "solver/distributed/work_farm.hpp"
 #include "solver/mechanics/mechanics.hpp"
 #include "solver/mechanics/run_checks.hpp"
 #include "solver/model/limits.hpp"
@@ -10,6 +11,8 @@
 #include "solver/placement/search_summary.hpp"
 #include "solver/study/analysis_setup.hpp"
 #include "solver/study/robust_setup.hpp"
+#include "solver/store/content_hash.hpp"
+#include "solver/store/store_keys.hpp"
 #include "solver/study/study.hpp"
 #include "solver/uncertainty/robust.hpp"
 #include "solver/uncertainty/robust_summary.hpp"
@@ -17,6 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <sstream>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -191,9 +196,92 @@ SearchStudy::SearchStudy(const SearchSpec& spec, const StudyProgress& progress) 
 
 SearchStudy::~SearchStudy() = default;
 
+void SearchStudy::persist_in(store::EvaluationStore* s) {
+  persistent_ = s;
+  if (!s) return;
+  model_sha256_ = store::file_sha256(base_.model, limits::kMaxModelFileBytes);
+  nominal_context_ = s->context(store::nominal_context(base_, model_sha256_));
+}
+
+namespace {
+
+// A farm item: the placement's slots; its result: the value and whether the loop was rated unstable.
+std::string placement_item(const Placement& p) { return to_string(p); }
+
+Placement item_placement(const std::string& item) {
+  Placement p;
+  std::istringstream in(item);
+  for (int s; in >> s;) p.push_back(s);
+  return p;
+}
+
+std::string value_bytes(const store::StoredValue& v) {
+  std::string b(sizeof(double) + 1, '\0');
+  std::memcpy(b.data(), &v.value, sizeof(double));
+  b[sizeof(double)] = v.unstable ? 1 : 0;
+  return b;
+}
+
+store::StoredValue bytes_value(const std::string& b) {
+  if (b.size() != sizeof(double) + 1) throw std::runtime_error("a worker rank sent a malformed value");
+  store::StoredValue v;
+  std::memcpy(&v.value, b.data(), sizeof(double));
+  v.unstable = b[sizeof(double)] != 0;
+  return v;
+}
+
+}  // namespace
+
+std::string SearchStudy::evaluate_item(const std::string& item) const {
+  const PlacementProblem::Evaluation e = problem_->evaluate(item_placement(item), /*count_unstable=*/false);
+  return value_bytes({e.value, e.unstable});
+}
+
 std::unique_ptr<EvaluationCache> SearchStudy::new_store() const {
+  std::unique_ptr<EvaluationCache> c = stored_objectives();
+  if (!farm_) return c;
+  // A block: what the store holds read, the rest computed through the farm and written.
   const PlacementProblem& p = *problem_;
-  return std::make_unique<EvaluationCache>([&p](const Placement& x) { return p(x); });
+  c->set_batch([&p, farm = farm_, st = persistent_, context = nominal_context_](const std::vector<Placement>& list) {
+    std::vector<double> out(list.size());
+    std::vector<size_t> todo;
+    std::vector<std::string> items, keys(list.size());
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (st) {
+        keys[i] = store::placement_key(p.labels(list[i]));
+        if (const auto v = st->find(context, keys[i])) {
+          if (v->unstable) p.note_unstable();
+          out[i] = v->value;
+          continue;
+        }
+      }
+      todo.push_back(i);
+      items.push_back(placement_item(list[i]));
+    }
+    farm->run(items, [&](size_t k, std::string&& bytes) {
+      const store::StoredValue v = bytes_value(bytes);
+      const size_t i = todo[k];
+      if (v.unstable) p.note_unstable();
+      out[i] = v.value;
+      if (st) st->put(context, keys[i], v);
+    });
+    return out;
+  });
+  return c;
+}
+
+std::unique_ptr<EvaluationCache> SearchStudy::stored_objectives() const {
+  const PlacementProblem& p = *problem_;
+  if (!persistent_) return std::make_unique<EvaluationCache>([&p](const Placement& x) { return p(x); });
+  return std::make_unique<EvaluationCache>(store::through_store(
+      *persistent_, nominal_context_, [&p](const Placement& x) { return store::placement_key(p.labels(x)); },
+      [&p](const Placement& x) {
+        const PlacementProblem::Evaluation e = p.evaluate(x);
+        return store::StoredValue{e.value, e.unstable};
+      },
+      [&p](const store::StoredValue& v) {
+        if (v.unstable) p.note_unstable();  // as if evaluated here: the record's count of unstable placements
+      }));
 }
 
 SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, const StudyProgress& progress) const {
@@ -256,10 +344,20 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   std::unique_ptr<ThreadPool> scenario_threads = training ? std::make_unique<ThreadPool>(threads) : nullptr;
   ThreadPool* scenario_pool = nullptr;
   std::unique_ptr<EvaluationCache> robust_store;
-  if (training)
-    robust_store = std::make_unique<EvaluationCache>([&](const Placement& p) {
+  if (training) {
+    Objective robust_f = [&](const Placement& p) {
       return uncertainty::criterion_value(*criterion, training->values(p, scenario_pool));
-    });
+    };
+    if (persistent_) {
+      const std::string u_sha = spec.uncertainty ? store::file_sha256(*spec.uncertainty, limits::kMaxModelFileBytes) : "";
+      const auto context = persistent_->context(store::robust_context(spec, model_sha256_, u_sha));
+      const PlacementProblem& pp = *problem_;
+      robust_f = store::through_store(
+          *persistent_, context, [&pp](const Placement& x) { return store::placement_key(pp.labels(x)); },
+          [robust_f](const Placement& x) { return store::StoredValue{robust_f(x), false}; });
+    }
+    robust_store = std::make_unique<EvaluationCache>(robust_f);
+  }
   EvaluationCache& shared = training ? *robust_store : nominal_store;
   const Objective nominal_f = [&nominal_store](const Placement& p) { return nominal_store(p); };
   Placement nominal_greedy;  // a robust greedy-swap's start
@@ -270,6 +368,13 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   // counterpart, so that without scatter the two are one search.
   auto run_method = [&](SearchMethod m, EvaluationCache& base, bool robust) {
     EvaluationCache cache([&base](const Placement& p) { return base(p); });
+    if (base.has_batch())  // blocks go on to the store's batch (the farm)
+      cache.set_batch([&base](const std::vector<Placement>& list) {
+        base.prefetch(list);
+        std::vector<double> v;
+        for (const Placement& p : list) v.push_back(base(p));
+        return v;
+      });
     Progress bar;
     if (progress.search && &base == &shared)
       bar = [&progress, m](long d, long t, double b) { progress.search(m, d, t, b); };
@@ -419,6 +524,7 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
         verify_on_nonlinear(*problem_, nominal_store.best(spec.verify_count), state_->rest_lengths);
     out.verification = verification_record(v, state_->mode);
   }
+  if (persistent_) persistent_->commit();  // a finished search's values are in the file
   return out;
 }
 
