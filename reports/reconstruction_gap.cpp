@@ -9,6 +9,16 @@
 
 namespace tensegrity::reports {
 
+double ReconstructionGap::same_mass_stiffness_ratio() const {
+  const double r2 = std::pow(load_hz / first_mode_hz, 2);
+  const double c = peak_m * std::abs(1.0 - r2) / paper_peak_m;
+  if (!std::isfinite(r2) || !std::isfinite(c)) return kNaN;
+  double best = kNaN;
+  for (double k : {r2 + c, r2 - c})
+    if (k > 0.0 && (std::isnan(best) || std::abs(std::log(k)) < std::abs(std::log(best)))) best = k;
+  return best;
+}
+
 double ReconstructionGap::implied_first_mode_hz() const {
   const double r = load_hz / first_mode_hz;
   const double a = paper_peak_m / (static_m * start_up());  // the paper's steady-state amplification
@@ -59,7 +69,7 @@ HtmlTable reconstruction_gap_table(const std::vector<ReconstructionGap>& gaps, c
   t.head.push_back({th("Structure", 1, 2), th("Node", 1, 2), th("Ours", 8), th("Paper", 1), th("Implied for the paper's structure", 2)});
   t.head.push_back({th("f1 (Hz)"), th("load (Hz)"), th("load / f1"), th("static (m)"), th("steady state (m)"),
                     th("amplification"), th("start-up"), th("peak (m)"), th("peak (m)"),
-                    th("static stiffness / ours"), th("f1 (Hz), one mode")});
+                    th("stiffness / ours, same mass"), th("f1 (Hz), same static stiffness")});
   for (const auto& g : gaps) {
     if (!g.error.empty()) {
       t.body.push_back({td(g.structure), td(std::to_string(g.node), "num"), td("not analysed: " + g.error, "warn")});
@@ -70,16 +80,16 @@ HtmlTable reconstruction_gap_table(const std::vector<ReconstructionGap>& gaps, c
                       td(fixed(g.static_m, 3), "num ours"), td(fixed(g.harmonic_m, 3), "num ours"),
                       td(fixed(g.amplification(), 2), "num ours"), td(fixed(g.start_up(), 2), "num ours"),
                       td(fixed(g.peak_m, 3), "num ours"), td(fixed(g.paper_peak_m, 2), "num paper"),
-                      td(fixed(g.implied_stiffness_ratio(), 2), "num"), td(fixed(g.implied_first_mode_hz(), 3), "num")});
+                      td(significant(g.same_mass_stiffness_ratio(), 3), "num"), td(fixed(g.implied_first_mode_hz(), 3), "num")});
   }
   t.notes.push_back("Ours, for the node the paper's table is about, in the observed direction: static = the displacement "
                     "under the load's amplitude applied statically (K q = P); steady state = the amplitude under the "
                     "harmonic load, |(K - w^2 M + i w C)^-1 P|; amplification = steady state / static; start-up = our "
                     "uncontrolled peak over the run / steady state (the transient of a load that starts at sin(40))."
-                    " Implied, each under one assumption: the paper's static stiffness relative to ours if its "
-                    "structure amplified and started up as ours does (= our peak / the paper's); the first natural "
-                    "frequency that gives the paper's peak with our static response and start-up, for one undamped "
-                    "mode on our side of resonance (- when none does).");
+                    " Implied, each under one assumption and one undamped dominant mode with our start-up: the "
+                    "factor k on our stiffness that gives the paper's peak with our mass (its first mode moves to "
+                    "sqrt(k) f1 and its amplification with it); or, with our static response (so another mass), "
+                    "the first natural frequency that gives it, on our side of resonance (- when none does).");
   return t;
 }
 
@@ -91,10 +101,18 @@ std::string gap_sentence(const ReconstructionGap& g) {
                   fixed(g.load_hz / g.first_mode_hz, 2) + " of our first natural frequency (" +
                   fixed(g.first_mode_hz, 3) + " Hz) amplifies that " + fixed(g.amplification(), 2) +
                   " times in steady state and the start-up another " + fixed(g.start_up(), 2) + " times.";
-  const double f = g.implied_first_mode_hz();
-  s += " The paper's peak fits a structure " + fixed(g.implied_stiffness_ratio(), 2) +
-       " times as stiff as ours statically";
-  s += std::isfinite(f) ? ", or one as stiff whose first mode were at " + fixed(f, 3) + " Hz." : ".";
+  const double k = g.same_mass_stiffness_ratio(), f = g.implied_first_mode_hz();
+  if (std::isfinite(k)) {
+    const double fk = g.same_mass_first_mode_hz();
+    s += " With our mass and start-up and one dominant mode, the paper's peak fits a structure " + significant(k, 3) +
+         " times as stiff as ours, whose first mode is then at " + fixed(fk, 3) + " Hz (" +
+         (fk > g.load_hz ? "above" : "below") + " the load's " + fixed(g.load_hz, 3) + " Hz)";
+  } else {
+    s += " No stiffness alone, with our mass, gives the paper's peak";
+  }
+  s += std::isfinite(f) ? "; with our static stiffness instead (so another mass), one whose first mode were at " +
+                              fixed(f, 3) + " Hz."
+                        : ".";
   return s;
 }
 

@@ -12,6 +12,7 @@
 #include "reports/paper_tables.hpp"
 #include "reports/report_input.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,14 @@ struct ReconstructionGap {
   double amplification() const { return harmonic_m / static_m; }  // steady state over static
   double start_up() const { return peak_m / harmonic_m; }          // peak over steady state
   double peak_ratio() const { return peak_m / paper_peak_m; }     // ours / paper
-  // If the paper's structure amplified and started up as ours does, its
-  // static stiffness relative to ours.
-  double implied_stiffness_ratio() const { return peak_m / paper_peak_m; }
+  // If the paper's structure had our mass, our start-up and one dominant
+  // mode (amplification 1 / |1 - r^2|): the factor k on our stiffness that
+  // gives the paper's peak. Its first mode is then sqrt(k) f1 and its peak
+  // ours x |1 - r^2| / |k - r^2| (static / k times the amplification at
+  // r^2 / k), so k = r^2 +- ours x |1 - r^2| / paper: the positive root
+  // nearest 1 (the smaller change), NaN when neither is positive.
+  double same_mass_stiffness_ratio() const;
+  double same_mass_first_mode_hz() const { return std::sqrt(same_mass_stiffness_ratio()) * first_mode_hz; }
   // If its static response were ours (and its start-up too): the first
   // natural frequency that gives the paper's peak, for one undamped mode
   // (amplification 1 / |1 - r^2|, r = load / f1) on our side of resonance;

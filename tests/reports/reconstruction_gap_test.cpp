@@ -9,6 +9,8 @@
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 using namespace tensegrity;
 using namespace tensegrity::reports;
 using namespace tensegrity::testing;
@@ -37,8 +39,37 @@ TEST(ReconstructionGap, ImpliedFirstModeInvertsTheSingleModeAmplification) {
   ReconstructionGap g = forward(0.3, 1.0, 0.6);
   g.paper_peak_m = 0.5 * g.static_m * g.start_up();  // attenuation: no mode below the load gives it
   EXPECT_TRUE(std::isnan(g.implied_first_mode_hz()));
-  EXPECT_DOUBLE_EQ(g.implied_stiffness_ratio(), g.peak_m / g.paper_peak_m);
   EXPECT_DOUBLE_EQ(g.amplification() * g.start_up() * g.static_m, g.peak_m);
+}
+
+// A structure k times as stiff with the same mass, one undamped mode: static
+// response / k, first mode sqrt(k) f1, amplification 1 / |1 - (load / f1')^2|,
+// the same start-up over the one-mode steady state as ours.
+double same_mass_peak(const ReconstructionGap& g, double k) {
+  auto one_mode = [&](double f1) { return 1.0 / std::abs(1.0 - std::pow(g.load_hz / f1, 2)); };
+  const double start_up = g.peak_m / (g.static_m * one_mode(g.first_mode_hz));
+  return g.static_m / k * one_mode(std::sqrt(k) * g.first_mode_hz) * start_up;
+}
+
+TEST(ReconstructionGap, SameMassStiffnessMovesTheFirstModeWithIt) {
+  // (load, f1, the paper's structure's k): a tower-like load above our first
+  // mode that only a much stiffer structure (past resonance) matches; a
+  // beam-like load below it; one where both roots are positive.
+  for (auto [load, f1, k] : {std::tuple{0.318, 0.173, 11.0}, {0.318, 1.08, 0.84}, {0.3, 0.3 / std::sqrt(3.0), 2.0}}) {
+    ReconstructionGap g;
+    g.load_hz = load;
+    g.first_mode_hz = f1;
+    g.static_m = 1.0;
+    g.harmonic_m = 1.2;
+    g.peak_m = 2.5;
+    g.paper_peak_m = same_mass_peak(g, k);  // the paper's peak is that structure's
+    EXPECT_NEAR(g.same_mass_stiffness_ratio(), k, 1e-9 * k) << load << " " << f1;
+    EXPECT_NEAR(same_mass_peak(g, g.same_mass_stiffness_ratio()), g.paper_peak_m, 1e-9 * g.paper_peak_m);
+    EXPECT_NEAR(g.same_mass_first_mode_hz(), std::sqrt(k) * f1, 1e-9 * f1);
+    const std::string s = gap_sentence(g);
+    EXPECT_NE(s.find(significant(k, 3) + " times as stiff as ours"), std::string::npos) << s;
+    EXPECT_NE(s.find(std::string(std::sqrt(k) * f1 > load ? "above" : "below") + " the load's"), std::string::npos) << s;
+  }
 }
 
 TEST(ReconstructionGap, TheTowersRowIsItsLinearModelAtTheTopNode) {
