@@ -39,7 +39,7 @@ nlohmann::json ChartSpec::to_json() const {
   j["x"] = values_json(x);
   j["series"] = nlohmann::json::array();
   for (const auto& s : series) {
-    j["series"].push_back({{"label", s.label}, {"style", s.style}, {"color", s.color},
+    j["series"].push_back({{"label", s.label}, {"style", s.style}, {"color", s.color}, {"group", s.group},
                            {"values", values_json(s.values)}});
   }
   return j;

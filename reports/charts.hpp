@@ -17,6 +17,9 @@ struct Series {
   std::vector<double> values;   // NaN: a gap
   std::string style = "line";   // "line", "dashed", "step", "points", "scatter" (points only)
   std::string color;            // empty: the script's palette
+  // Series of one chart with the same non-empty group share one palette
+  // colour (e.g. ours and the paper's value of one node, told apart by style).
+  std::string group;
 };
 
 struct ChartSpec {

@@ -400,8 +400,9 @@ ChartSpec control_rate_chart(const std::string& id, const ReportInput& in, const
   const StructureReport* tower = in.by_role(kRoleTower);
   int unc = tower ? tower->uncontrolled_case() : -1;
   for (int node : nodes) {
-    Series ours{"ours, node " + std::to_string(node), {}, "line", ""};
-    Series theirs{"paper, node " + std::to_string(node), {}, "dashed", ""};
+    const std::string group = "node " + std::to_string(node);  // ours and the paper's in one colour
+    Series ours{"ours, node " + std::to_string(node), {}, "line", "", group};
+    Series theirs{"paper, node " + std::to_string(node), {}, "dashed", "", group};
     for (int count : counts) {
       double p = kNaN;
       for (size_t r = 0; r < csv.rows.size(); ++r)

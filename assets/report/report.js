@@ -25,8 +25,24 @@
   }
 
   // ---- charts ----
-  function seriesOptions(s, i, count) {
-    var color = s.color || palette[i % palette.length];
+  // The i-th colour of a chart: the palette, then hues a golden angle apart
+  // (so that no two series of a long chart share a colour).
+  function paletteColour(i) {
+    if (i < palette.length) return palette[i];
+    return "hsl(" + ((i - palette.length) * 137.508 + 20) % 360 + ", 62%, " + (i % 2 ? 38 : 48) + "%)";
+  }
+  // Palette slots of a chart's series: one per series, or per group.
+  function colourSlots(series) {
+    var slots = [], groups = {}, next = 0;
+    series.forEach(function (s) {
+      if (s.group && groups[s.group] !== undefined) { slots.push(groups[s.group]); return; }
+      if (s.group) groups[s.group] = next;
+      slots.push(next++);
+    });
+    return slots;
+  }
+  function seriesOptions(s, slot, count) {
+    var color = s.color || paletteColour(slot);
     var o = { label: s.label, stroke: color, width: 1.5, spanGaps: false };
     if (s.style === "dashed") o.dash = [6, 4];
     if (s.style === "step") o.paths = uPlot.paths.stepped({ align: 1 });
@@ -63,7 +79,7 @@
   }
 
   function buildChart(el, spec) {
-    var group = spec.sync ? chartGroup(spec.sync) : null;
+    var group = spec.sync ? chartGroup(spec.sync) : null, slots = colourSlots(spec.series);
     var opts = {
       title: spec.title,
       width: chartWidth(el),
@@ -73,7 +89,7 @@
         { label: spec.x_label, incrs: spec.x_integer ? [1, 2, 5, 10, 20, 50, 100] : undefined },
         { label: spec.y_label, size: 70 }
       ],
-      series: [{ label: spec.x_label }].concat(spec.series.map(function (s, i) { return seriesOptions(s, i, spec.x.length); })),
+      series: [{ label: spec.x_label }].concat(spec.series.map(function (s, i) { return seriesOptions(s, slots[i], spec.x.length); })),
       cursor: spec.sync ? { sync: { key: spec.sync } } : {},
       hooks: group ? {
         setCursor: [function (u) {

@@ -101,6 +101,22 @@ test('the report alone opens clean: sections, contents, charts, images', async (
   const repeated = titles.filter((t, i) => titles.indexOf(t) !== i);
   assert.deepEqual(repeated, [], 'charts with the same title');
 
+  // Colours: within a chart, series of one group (ours and the paper's value
+  // of one node) share a colour and every other pair differs.
+  const strokes = await page.$$eval('.chart[data-chart]', (els) => els.map((e) => [e.dataset.chart,
+    [...e.querySelectorAll('.u-legend .u-series')].slice(1).map((r) => getComputedStyle(r.querySelector('.u-marker')).borderColor)]));
+  for (const [id, colours] of strokes) {
+    const series = data.charts[id].series;
+    assert.equal(colours.length, series.length, `chart ${id}: legend rows`);
+    for (let i = 0; i < series.length; ++i)
+      for (let j = i + 1; j < series.length; ++j) {
+        if (series[i].color || series[j].color) continue;  // colours the builder chose itself
+        const together = series[i].group && series[i].group === series[j].group;
+        assert.equal(colours[i] === colours[j], !!together,
+          `chart ${id}: "${series[i].label}" and "${series[j].label}" ${together ? 'differ' : 'share a colour'}`);
+      }
+  }
+
   // Hover one time chart: another chart of the group moves its cursor too.
   const group = Object.values(Object.entries(data.charts).reduce((g, [id, c]) => {
     if (c.sync) (g[c.sync] ||= []).push(id);

@@ -172,6 +172,10 @@ TEST_F(Study, Table11AndItsChartFollowTheActuatorCount) {
   ChartSpec c = control_rate_chart("c", in, paper);
   EXPECT_EQ(c.x, (std::vector<double>{3, 4, 5, 6, 7}));
   ASSERT_EQ(c.series.size(), 6u);  // ours + paper for nodes 15, 13, 18
+  // ours and the paper's of one node in one colour, nodes apart
+  EXPECT_EQ(c.series[0].group, c.series[1].group);
+  EXPECT_NE(c.series[0].group, c.series[2].group);
+  EXPECT_FALSE(c.series[0].group.empty());
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(c.series[0].values[k], 100.0 * 0.08 * (k + 3), 1e-9);
   EXPECT_DOUBLE_EQ(c.series[1].values[0], 35.52);
 }
