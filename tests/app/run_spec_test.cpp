@@ -20,13 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_cli;
 using testing::scratch_path;
+using testing::text_of;
 
 const std::string kModels = std::string(TENSEGRITY_SOURCE_DIR) + "/models/";
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // The spec object of a --json summary, written as a spec file.
 fs::path save_spec(const std::string& summary, const fs::path& file) {

@@ -26,6 +26,20 @@ inline std::filesystem::path scratch_path(const std::string& prefix, const std::
   return std::filesystem::path(::testing::TempDir()) / (prefix + "_" + std::to_string(::getpid()) + "_" + name);
 }
 
+// scratch_path(prefix, name), emptied and created.
+inline std::filesystem::path fresh_scratch_dir(const std::string& prefix, const std::string& name) {
+  const auto d = scratch_path(prefix, name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// A file's bytes ("" when it cannot be read).
+inline std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 inline CliRun run_shell(const std::string& command) {
   static int calls = 0;
   const auto log = scratch_path("cli_run_log", std::to_string(++calls));

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 using testing::run_cli;
 using testing::run_shell;
 using testing::scratch_path;
+using testing::text_of;
 using testing::summary_of;
 using testing::without_timings;
 
@@ -45,17 +46,7 @@ testing::CliRun mpirun(int ranks, const std::string& args) {
     if (!have_mpirun()) GTEST_SKIP() << "mpirun is not on PATH (openmpi-bin)";                  \
   } while (0)
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_path("mpi", name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_scratch_dir("mpi", name); }
 
 nlohmann::json optimize_file(const fs::path& dir) {
   return without_timings(read_json_file((dir / kOptimizeFile).string()));

@@ -36,12 +36,7 @@ using testing::without_timings;
 const std::string kSource = TENSEGRITY_SOURCE_DIR;
 const std::string kTower = kSource + "/models/clustered_tower.json";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_path("store", name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return testing::fresh_scratch_dir("store", name); }
 
 // optimize.json without its timings and the thread count it records.
 nlohmann::json optimize_file(const fs::path& dir) {

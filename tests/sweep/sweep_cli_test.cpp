@@ -27,6 +27,7 @@ namespace tensegrity {
 namespace {
 namespace fs = std::filesystem;
 using testing::scratch_path;
+using testing::text_of;
 
 // The CLI from the source folder: the example sweeps' model paths are relative to it.
 testing::CliRun run_cli(const std::string& args) {
@@ -35,11 +36,6 @@ testing::CliRun run_cli(const std::string& args) {
 
 const std::string kSource = TENSEGRITY_SOURCE_DIR;
 const std::string kExample = kSource + "/examples/sweeps/tower_horizon_saturation.json";
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 fs::path write_json(const fs::path& p, const nlohmann::json& j) {
   std::ofstream(p) << j.dump(2);
