@@ -40,6 +40,8 @@
 #include "solver/placement/afsa.hpp"
 #include "solver/model/limits.hpp"
 #include "solver/placement/placement_search.hpp"
+#include "solver/study/study.hpp"
+#include "solver/uncertainty/robust_summary.hpp"
 #ifdef TENSEGRITY_HAVE_RENDER
 #include "render/motion.hpp"
 #include "render/render_job.hpp"
@@ -100,6 +102,12 @@ struct StudyPlan {
   int table10_seeds = 3;                // seeds per Table 10 case: figure7.seed, +1, ...
   AfsaOptions table11;                  // 3..7 actuators, the paper's 50 fish, 100 generations
   AfsaOptions beams;                    // the beams' 4 actuators: the paper's smallest setting, 30 x 30 (Table 10)
+  // The tower's robust placement (docs/afsa.md "Robust placement"): training
+  // and test scenarios drawn from the model's uncertainty block. Fewer than
+  // the block's own 100 and 200 (`optimize --robust` on the model runs those):
+  // every placement the search rates costs one gated closed loop per
+  // training scenario, and 40 keep the stage near 20 s on two cores.
+  int robust_scenarios = 40, robust_test_scenarios = 100;
   // Frame size: 720p keeps the overlay's text legible in the report's key
   // frames. The frame rate is computed per structure from its runs
   // (reports/motion_rate.hpp: 8 frames per period of the fastest visible motion).
@@ -126,6 +134,8 @@ StudyPlan make_plan(const PaperOptions& o, const reports::PaperTables& paper) {
     p.table11.fish = 12;
     p.table11.generations = 8;
     p.beams = p.table11;
+    p.robust_scenarios = 16;
+    p.robust_test_scenarios = 32;
     p.width = 640;
     p.height = 360;
   }
@@ -469,6 +479,13 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     }
     record_search(out, result);
     record_comparison(out, result, certificate);
+    // The certified optimum's counterpart on the Gramian surrogate, and how
+    // the surrogate orders every set the exhaustive search rated.
+    if (certify) try {
+        out.certificate = certificate_of(problem, placement::SurrogateKind::LogDet, result.best, count, &shared);
+      } catch (const std::invalid_argument& e) {
+        log(std::string("no certificate: ") + e.what());
+      }
     const std::vector<std::string> best = problem.labels(result.best);
     record_runs(out, problem, result.best);
     write_optimize_file((s.dir / folder).string(), out);
@@ -550,6 +567,33 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
   s.key_cases = {"uncontrolled", s.primary};
   for (size_t r = 0; r < paper.table8.rows.size(); ++r)
     s.plot_nodes.push_back(static_cast<int>(paper.table8.number(r, "node")));
+}
+
+// The tower's placement under the scatter its model's uncertainty block
+// describes (the paper gives none): a robust greedy-swap search rating every
+// set of 4 by the CVaR 0.9 of eq. 40 over the training scenarios, then the
+// nominal optimum, the robust optimum and the paper's set on fresh test
+// scenarios, with the certificate of the robust set; through the study
+// layer, exactly as `optimize --robust cvar:0.9 --method greedy-swap` runs it.
+void run_robust(Structure& s, const StudyPlan& plan, const Log& log) {
+  SearchSpec spec;
+  spec.model = s.model_path;
+  spec.analysis.end_time = plan.end_time_s;
+  spec.analysis.prestress = PrestressMode::AsGiven;  // as every other tower run of the study
+  spec.count = 4;
+  spec.method = SearchMethod::GreedySwap;
+  spec.robust = "cvar:0.9";
+  spec.scenarios = plan.robust_scenarios;
+  spec.test_scenarios = plan.robust_test_scenarios;
+  spec.threads = plan.figure7.threads;
+  spec.store = "";
+  StudyProgress progress;
+  progress.note = [&log](const std::string& line) { log(line); };
+  const SearchRecord r = optimize(spec, progress);
+  write_optimize_file((s.dir / kRobustSearchDir).string(), r);
+  s.optimizations.push_back(kRobustSearchDir);
+  log(s.model().name + ": robust placement " + case_folder(r.result.best) + " over " +
+      std::to_string(r.robust ? r.robust->training.scenarios.size() : 0) + " training scenarios");
 }
 
 // Sensitivity of the paper's FMPC case to the choices the paper leaves open
@@ -809,6 +853,7 @@ int run_paper(const PaperOptions& given) {
   });
   nlohmann::json tied = nlohmann::json::object();
   run_tower(*structures[2], plan, assets.paper, log, timings, seeds, tied);
+  timings.run("optimize: tower under scatter (robust)", [&] { run_robust(*structures[2], plan, log); });
   timings.run("sensitivity of the paper's FMPC case", [&] {
     for (const Structure* s : structures) run_sensitivity(*s, reports::paper_actuators(s->role, assets.paper), log);
   });

@@ -44,7 +44,8 @@ int StructureReport::best_optimization(int count) const {
   int best = -1;
   for (size_t i = 0; i < optimizations.size(); ++i) {
     const auto& o = optimizations[i];
-    if (o.actuator_count != count || o.method() == SearchMethod::Exhaustive) continue;
+    // A robust search's objective is a criterion over scenarios, not eq. 40.
+    if (o.actuator_count != count || o.method() == SearchMethod::Exhaustive || o.robust) continue;
     if (best < 0 || o.best_objective() < optimizations[best].best_objective()) best = static_cast<int>(i);
   }
   return best;

@@ -208,7 +208,7 @@ std::string median_range(std::vector<double> v, int decimals) {
 
 double certified_optimum(const StructureReport& s, int count) {
   for (const auto& o : s.optimizations) {
-    if (o.actuator_count != count) continue;
+    if (o.actuator_count != count || o.robust) continue;
     if (std::isfinite(o.exhaustive_optimum())) return o.exhaustive_optimum();
     if (o.method() == SearchMethod::Exhaustive) return o.best_objective();
   }

@@ -110,7 +110,7 @@ struct KnownOptimum {
 KnownOptimum known_optimum(const StructureReport& s, int count) {
   KnownOptimum k;
   for (const auto& o : s.optimizations) {
-    if (o.actuator_count != count) continue;
+    if (o.actuator_count != count || o.robust) continue;
     if (std::isfinite(o.exhaustive_optimum())) return {o.exhaustive_optimum(), o.exhaustive_best(), true};
     if (o.method() == SearchMethod::Exhaustive) return {o.best_objective(), o.best(), true};
   }

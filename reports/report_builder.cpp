@@ -703,7 +703,12 @@ class Page {
       s += chart(c, caption);
     }
     s += "</div></details>";
-    s += certificate_table_html(st.optimizations, base + "-certificate-table");
+    const std::string certificates = certificate_table_html(st.optimizations, base + "-certificate-table");
+    if (!certificates.empty()) {
+      const std::string findings = certificate_findings(st.optimizations);
+      if (!findings.empty()) s += "<p>" + escape_html(findings) + "</p>";
+      s += collapsed("Show the certificates against a bound") + certificates + "</details>";
+    }
     return s + "</section>\n";
   }
 
@@ -718,7 +723,8 @@ class Page {
       s += section_open(id, "Robust placement (" + o.robust->criterion + ", " + std::to_string(o.actuator_count) +
                                 " actuators)", 2);
       s += robust_figure_html(*o.robust);
-      s += robust_table_html(*o.robust, id + "-table");
+      s += collapsed("Show the sets on the test scenarios as a table") + robust_table_html(*o.robust, id + "-table") +
+           "</details>";
       s += "</section>\n";
     }
     return s;

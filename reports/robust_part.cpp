@@ -175,13 +175,36 @@ std::string robust_figure_html(const RobustRecord& r) {
          escape_html(robust_finding(r)) + "</figcaption></figure>\n";
 }
 
+std::string ranking_sentence(const CertificateRecord& c) {
+  const double rho = c.ranking->spearman;
+  std::string s = "Over all " + std::to_string(c.ranking->sets) + " sets the search rated, the " + c.surrogate +
+                  " surrogate orders placements against eq. 40 with Spearman's rank correlation " +
+                  box_num(rho, "%.2f") + ": ";
+  if (rho >= 0.7)
+    s += "strongly in line, so a set the surrogate rates highly tends to do well on eq. 40";
+  else if (rho >= 0.4)
+    s += "moderately in line, so the surrogate's ranking is only a rough guide to eq. 40";
+  else if (rho > -0.4)
+    s += "hardly related, so the certificate says little about eq. 40";
+  else
+    s += "in the opposite order, so a set the surrogate rates highly tends to do badly on eq. 40";
+  return s + " (the bound is on the surrogate either way).";
+}
+
+std::string certificate_findings(const std::vector<OptimizeResult>& searches) {
+  std::string s;
+  for (const auto& o : searches)
+    if (o.certificate && o.certificate->ranking) s += (s.empty() ? "" : " ") + ranking_sentence(*o.certificate);
+  return s;
+}
+
 std::string certificate_table_html(const std::vector<OptimizeResult>& searches, const std::string& id) {
   HtmlTable t;
   t.id = id;
   t.caption = "Certificate against a bound: the controllability Gramian surrogate of each search's set against the "
               "bound of its relaxation. The bound is on the surrogate, not on eq. 40.";
   t.head.push_back({th("Search"), th("Set"), th("Surrogate"), th("Modes"), th("Set's value"), th("Bound"), th("Gap"),
-                    th("Surrogate's greedy set"), th("Its gap")});
+                    th("Surrogate's greedy set"), th("Its gap"), th("Rank correlation with eq. 40")});
   for (const auto& o : searches) {
     if (!o.certificate) continue;
     const CertificateRecord& c = *o.certificate;
@@ -190,7 +213,8 @@ std::string certificate_table_html(const std::vector<OptimizeResult>& searches, 
                       td(format_actuators(c.chosen)), td(c.surrogate), td(std::to_string(c.modes), "num"),
                       td(box_num(c.chosen_value, "%.6g"), "num"), td(box_num(c.bound, "%.6g"), "num"),
                       td(box_num(c.gap, "%.4g"), "num"), td(format_actuators(c.surrogate_greedy)),
-                      td(box_num(c.surrogate_greedy_gap, "%.4g"), "num")});
+                      td(box_num(c.surrogate_greedy_gap, "%.4g"), "num"),
+                      td(c.ranking ? box_num(c.ranking->spearman, "%.2f") : "-", "num")});
   }
   if (t.body.empty()) return "";
   t.notes.push_back("A small gap says the set is nearly the best at driving the retained modes, not that its eq. 40 "

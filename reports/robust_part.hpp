@@ -32,6 +32,12 @@ std::string robust_finding(const RobustRecord& r);
 std::string robust_table_html(const RobustRecord& r, const std::string& id);
 std::string robust_figure_html(const RobustRecord& r);
 
+// What a certificate's ranking says of the surrogate against eq. 40, in words.
+std::string ranking_sentence(const CertificateRecord& c);
+
+// The ranking sentences of the searches whose certificate has one ("" if none).
+std::string certificate_findings(const std::vector<OptimizeResult>& searches);
+
 // The certificates of the searches that have one; "" if none has.
 std::string certificate_table_html(const std::vector<OptimizeResult>& searches, const std::string& id);
 

@@ -20,6 +20,8 @@ inline constexpr const char* kStoreFile = "store.sqlite";
 inline constexpr const char* kPlantComparisonDir = "linear_vs_structure";
 // The paper study's sensitivity runs: <structure>/sensitivity/<parameter>/<value>/.
 inline constexpr const char* kSensitivityDir = "sensitivity";
+// The paper study's robust placement search of the tower (optimize.json).
+inline constexpr const char* kRobustSearchDir = "robust_cvar0.9_4";
 inline constexpr const char* kPlantComparisonFile = "comparison.json";
 
 }  // namespace tensegrity

@@ -187,7 +187,7 @@ RobustRecord robust_from(const JsonFields& b, MethodRun (*method_from)(const Jso
 }
 
 nlohmann::json certificate_json(const CertificateRecord& c) {
-  return {{"surrogate", c.surrogate},
+  nlohmann::json j = {{"surrogate", c.surrogate},
           {"bound_is_on", "the surrogate, not eq. 40"},
           {"modes", c.modes},
           {"regularization", c.regularization},
@@ -201,6 +201,8 @@ nlohmann::json certificate_json(const CertificateRecord& c) {
           {"relaxation_iterations", c.relaxation_iterations},
           {"relaxation_converged", c.relaxation_converged},
           {"wall_time_s", c.wall_time_s}};
+  if (c.ranking) j["ranking"] = {{"sets", c.ranking->sets}, {"spearman", json_number(c.ranking->spearman)}};
+  return j;
 }
 
 CertificateRecord certificate_from(const JsonFields& b) {
@@ -219,6 +221,12 @@ CertificateRecord certificate_from(const JsonFields& b) {
   c.relaxation_iterations = static_cast<int>(b.count("relaxation_iterations"));
   c.relaxation_converged = b.flag("relaxation_converged");
   c.wall_time_s = b.num("wall_time_s");
+  if (b.has("ranking")) {
+    const JsonFields k = b.sub("ranking");
+    c.ranking = CertificateRecord::Ranking{k.count("sets"), k.num("spearman")};
+    if (c.ranking->sets < 2) k.r.fail(k.where("sets"), "must be at least 2");
+    if (!(std::abs(c.ranking->spearman) <= 1.0)) k.r.fail(k.where("spearman"), "must lie in [-1, 1]");
+  }
   return c;
 }
 

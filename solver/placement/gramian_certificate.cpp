@@ -269,4 +269,17 @@ double spearman_rank_correlation(const std::vector<double>& x, const std::vector
   return sxx > 0.0 && syy > 0.0 ? sxy / std::sqrt(sxx * syy) : 0.0;
 }
 
+SurrogateRanking surrogate_ranking(const GramianSurrogate& g, const std::vector<std::pair<Placement, double>>& evaluated) {
+  std::vector<double> objective, negated_surrogate;
+  for (const auto& [slots, value] : evaluated) {
+    if (!std::isfinite(value)) continue;
+    objective.push_back(value);
+    negated_surrogate.push_back(-g.value(slots));
+  }
+  SurrogateRanking r;
+  r.sets = static_cast<long>(objective.size());
+  r.spearman = spearman_rank_correlation(objective, negated_surrogate);
+  return r;
+}
+
 }  // namespace tensegrity::placement

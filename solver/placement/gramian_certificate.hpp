@@ -107,4 +107,15 @@ Certificate certify(const GramianSurrogate& g, const Placement& chosen, int m, c
 // Spearman's rank correlation (Pearson's on average ranks, ties shared).
 double spearman_rank_correlation(const std::vector<double>& x, const std::vector<double>& y);
 
+// How the surrogate orders placements against eq. 40 over the sets of
+// `evaluated` (placement, eq. 40; non-finite values left out): Spearman's
+// rank correlation of eq. 40 with the negated surrogate, so that both read
+// "lower is better" and 1 means the same order. The measure of how far the
+// certificate (a bound on the surrogate) speaks for eq. 40.
+struct SurrogateRanking {
+  long sets = 0;
+  double spearman = 0.0;
+};
+SurrogateRanking surrogate_ranking(const GramianSurrogate& g, const std::vector<std::pair<Placement, double>>& evaluated);
+
 }  // namespace tensegrity::placement

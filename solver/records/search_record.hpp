@@ -192,6 +192,14 @@ struct CertificateRecord {
   int relaxation_iterations = 0;
   bool relaxation_converged = false;
   double wall_time_s = 0.0;
+  // When the search enumerated every set: Spearman's rank correlation of
+  // eq. 40 with the negated surrogate over them (1: the same order).
+  struct Ranking {
+    long sets = 0;
+    double spearman = 0.0;
+    bool operator==(const Ranking&) const = default;
+  };
+  std::optional<Ranking> ranking;
   bool operator==(const CertificateRecord&) const = default;
 };
 

@@ -362,6 +362,7 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   const Objective nominal_f = [&nominal_store](const Placement& p) { return nominal_store(p); };
   Placement nominal_greedy;  // a robust greedy-swap's start
   long afsa_evaluations = -1;
+  bool enumerated = false;   // every set's nominal eq. 40 is in nominal_store
   // `robust`: configured as a robust search is (greedy and greedy-swap one
   // placement at a time; greedy-swap from the nominal lazy greedy set with
   // each pass in the order of nominal eq. 40), also for its nominal
@@ -397,6 +398,7 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
       e.max_evaluations = spec.max_evaluations;
       e.threads = search_threads;
       r = exhaustive_search(n, spec.count, cache, e, bar);
+      if (&base == &nominal_store) enumerated = true;
     } else if (m == SearchMethod::Random) {
       RandomOptions ro;
       ro.evaluations = spec.evaluations ? *spec.evaluations : afsa_evaluations > 0 ? afsa_evaluations : 1000;
@@ -508,10 +510,7 @@ SearchRecord SearchStudy::run(const SearchSpec& spec, EvaluationCache* store, co
   }
   if (const auto kind = certificate_surrogate(spec)) {
     try {
-      const auto t0 = Clock::now();
-      const GramianSurrogate g(problem_->problem(), *kind, spec.count);
-      const Certificate c = certify(g, result.best, spec.count);
-      out.certificate = certificate_record(*problem_, c, std::chrono::duration<double>(Clock::now() - t0).count());
+      out.certificate = certificate_of(*problem_, *kind, result.best, spec.count, enumerated ? &nominal_store : nullptr);
     } catch (const std::invalid_argument& e) {
       if (progress.note) progress.note(std::string("optimize: no certificate: ") + e.what());
     }

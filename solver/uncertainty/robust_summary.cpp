@@ -1,5 +1,8 @@
 #include "solver/uncertainty/robust_summary.hpp"
 
+#include <chrono>
+#include <limits>
+
 namespace tensegrity {
 
 ScenarioSetSummary scenario_summary(const uncertainty::ScenarioBank& bank) {
@@ -67,6 +70,24 @@ CertificateRecord certificate_record(const PlacementProblem& problem, const plac
   r.relaxation_iterations = c.relaxation_iterations;
   r.relaxation_converged = c.relaxation_converged;
   r.wall_time_s = wall_time_s;
+  return r;
+}
+
+CertificateRecord certificate_of(const PlacementProblem& problem, placement::SurrogateKind kind,
+                                 const placement::Placement& chosen, int count, placement::EvaluationCache* enumerated) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const placement::GramianSurrogate g(problem.problem(), kind, count);
+  CertificateRecord r = certificate_record(
+      problem, placement::certify(g, chosen, count),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (enumerated) {
+    // Only the sets of `count`: a greedy search leaves smaller ones in the store.
+    std::vector<std::pair<placement::Placement, double>> sets;
+    for (auto& e : enumerated->best(std::numeric_limits<int>::max()))
+      if (static_cast<int>(e.first.size()) == count) sets.push_back(std::move(e));
+    const placement::SurrogateRanking k = placement::surrogate_ranking(g, sets);
+    r.ranking = CertificateRecord::Ranking{k.sets, k.spearman};
+  }
   return r;
 }
 

@@ -23,5 +23,13 @@ RobustRecord robust_record(const uncertainty::ScenarioBank& training, const unce
 
 CertificateRecord certificate_record(const PlacementProblem& problem, const placement::Certificate& c,
                                      double wall_time_s);
+// The certificate of `chosen` (a set of `count`) against the bound of the
+// surrogate's relaxation, timed; with `enumerated` (a store an exhaustive
+// search filled with every set), its ranking against eq. 40 over its sets
+// of `count` (a greedy search leaves smaller ones in a shared store).
+// std::invalid_argument when the model's damping allows no Gramian.
+CertificateRecord certificate_of(const PlacementProblem& problem, placement::SurrogateKind kind,
+                                 const placement::Placement& chosen, int count,
+                                 placement::EvaluationCache* enumerated = nullptr);
 
 }  // namespace tensegrity

@@ -74,6 +74,7 @@ SearchRecord full_record() {
   s.robust = r;
   s.certificate = CertificateRecord{"logdet", 12, 1e-9, {"n4", "n9"}, {"n4", "n7"}, -3.5, -3.0, 0.5, -3.1, 0.1,
                                     77, true, 0.01};
+  s.certificate->ranking = CertificateRecord::Ranking{45, 0.25};
   return s;
 }
 
@@ -93,6 +94,7 @@ TEST(OptimizeFile, RobustAndCertificateBlocksRoundTrip) {
   EXPECT_EQ(j["version"], 3);
   EXPECT_TRUE(j["robust"]["nominal_vs_robust"]["nominal_set"]["values"][1].is_null());  // +infinity is not JSON
   EXPECT_EQ(j["certificate"]["bound_is_on"], "the surrogate, not eq. 40");
+  EXPECT_EQ(j["certificate"]["ranking"]["sets"], 45);
   EXPECT_EQ(j["settings"]["method_requested"], "auto");
   const SearchRecord back = read_optimize_file(d.string());
   EXPECT_TRUE(back.robust == s.robust);
@@ -105,6 +107,15 @@ TEST(OptimizeFile, RobustAndCertificateBlocksRoundTrip) {
   t = s;
   t.robust->uncertainty.EA->sd = 0.04;
   EXPECT_FALSE(t == back);
+  t = s;
+  t.certificate->ranking->spearman = 0.5;
+  EXPECT_FALSE(t == back);
+  // Without an enumeration there is no ranking, and none reads back.
+  t = s;
+  t.certificate->ranking.reset();
+  write_optimize_file(d.string(), t);
+  EXPECT_FALSE(read_json_file((d / "optimize.json").string())["certificate"].contains("ranking"));
+  EXPECT_TRUE(read_optimize_file(d.string()) == t);
 }
 
 TEST(OptimizeFile, ABadRobustBlockIsRefusedNamingTheField) {
@@ -122,7 +133,14 @@ TEST(OptimizeFile, ABadRobustBlockIsRefusedNamingTheField) {
   EXPECT_THROW(search_record_from_json(j, "o.json"), ModelError);
   j = to_json(full_record());
   j["robust"]["nominal_vs_robust"]["statement"]["exceedances"] = 9;
-  EXPECT_THROW(search_record_from_json(j, "o.json"), ModelError);
+  EXPECT_THROW(search_record_from_json(j, "o.json"), ModelError);  j = to_json(full_record());
+  j["certificate"]["ranking"]["spearman"] = 1.5;  // no correlation is above 1
+  try {
+    search_record_from_json(j, "o.json");
+    FAIL() << "accepted";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.place(), "certificate.ranking.spearman");
+  }
 }
 
 TEST(OptimizeFile, AVersion2FileStillReadsAndVersion4DoesNot) {

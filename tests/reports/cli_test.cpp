@@ -128,6 +128,30 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     }
   EXPECT_TRUE(certified);
   EXPECT_TRUE(in.metadata["timings_s"].contains("optimize: Table 11"));
+  // Under scatter: the robust search went through the study layer (not the
+  // paper's own search code), yet rates the nominal model as Figure 7's
+  // exhaustive search does: no set below the certified optimum, and the
+  // certified set at exactly its value.
+  const OptimizeResult* figure7 = nullptr;
+  for (const auto& o : tower->optimizations)
+    if (std::isfinite(o.exhaustive_optimum())) figure7 = &o;
+  ASSERT_NE(figure7, nullptr);
+  ASSERT_TRUE(figure7->certificate && figure7->certificate->ranking);  // every set rated
+  EXPECT_GT(figure7->certificate->ranking->sets, 10000);
+  EXPECT_LE(figure7->certificate->ranking->sets, 10626);
+  const double optimum = figure7->exhaustive_optimum();
+  int robust = 0;
+  for (const auto& o : tower->optimizations) {
+    if (!o.robust) continue;
+    ++robust;
+    EXPECT_EQ(o.robust->training.scenarios.size(), 16u);
+    EXPECT_EQ(o.robust->test.scenarios.size(), 32u);
+    EXPECT_GE(o.robust->nominal_set.nominal, optimum * (1 - 1e-9));
+    if (o.robust->nominal_set.actuators == figure7->exhaustive_best())
+      EXPECT_NEAR(o.robust->nominal_set.nominal, optimum, 1e-9 * optimum);
+    EXPECT_TRUE(o.certificate.has_value());
+  }
+  EXPECT_EQ(robust, 1);
   // Sensitivity: the run at the study's own settings is the study's paper
   // FMPC case again (a second code path to the same closed loop); the other
   // horizons differ from it.
@@ -178,6 +202,8 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
   EXPECT_EQ(html.find(".png\""), std::string::npos);
   EXPECT_LE(html.size(), kReportSizeBudgetBytes);
   EXPECT_NE(html.find("Uncontrolled (left) and FMPC, actuators at nodes 28, 31, 32, 33 (right)"), std::string::npos);
+  EXPECT_NE(html.find("Robust placement (cvar:0.9, 4 actuators)"), std::string::npos);
+  EXPECT_NE(html.find("surrogate orders placements against eq. 40 with Spearman"), std::string::npos);
 
   if (!chromium_available()) GTEST_SKIP() << "no /usr/bin/chromium: browser part skipped";
   BrowserCheck check;

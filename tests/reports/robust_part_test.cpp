@@ -106,5 +106,16 @@ TEST(RobustPart, TheTablesNameTheSetsAndTheSurrogate) {
                                     77, true, 0.01};
   const std::string c = certificate_table_html({o}, "c");
   EXPECT_NE(c.find("The bound is on the surrogate, not on eq. 40"), std::string::npos);
-  EXPECT_NE(c.find("0.5"), std::string::npos);
+  EXPECT_NE(c.find("0.5"), std::string::npos);  EXPECT_EQ(certificate_findings({o}), "");  // no enumeration, no ranking sentence
+  // The ranking's sentence follows its correlation; the table shows the value.
+  o.certificate->ranking = CertificateRecord::Ranking{10626, 0.83};
+  const std::string strong = certificate_findings({o});
+  EXPECT_NE(strong.find("Over all 10626 sets"), std::string::npos) << strong;
+  EXPECT_NE(strong.find("rank correlation 0.83: strongly in line"), std::string::npos) << strong;
+  EXPECT_NE(certificate_table_html({o}, "c").find(">0.83<"), std::string::npos);
+  o.certificate->ranking->spearman = 0.12;
+  const std::string weak = certificate_findings({o});
+  EXPECT_NE(weak.find("0.12: hardly related, so the certificate says little about eq. 40"), std::string::npos) << weak;
+  o.certificate->ranking->spearman = -0.6;
+  EXPECT_NE(certificate_findings({o}).find("in the opposite order"), std::string::npos);
 }

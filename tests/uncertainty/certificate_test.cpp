@@ -156,3 +156,34 @@ TEST(RankCorrelation, AverageRanksForTies) {
   EXPECT_NEAR(spearman_rank_correlation({1, 2, 2, 3}, {1, 3, 2, 4}), 4.5 / std::sqrt(22.5), 1e-15);
   EXPECT_THROW(spearman_rank_correlation({1}, {1}), std::invalid_argument);
 }
+
+TEST(SurrogateRanking, OrdersEqFortyAgainstTheNegatedSurrogate) {
+  const Modal md = random_modal(4, 7, 5);
+  const GramianSurrogate g(md.omega, md.c, md.b, SurrogateKind::LogDet, 3);
+  const auto sets = enumerate(g, 3);
+  // eq. 40 falling as the surrogate rises (any decreasing map): the same order.
+  std::vector<std::pair<Placement, double>> aligned, opposed;
+  for (const auto& [p, v] : sets) {
+    aligned.emplace_back(p, std::exp(-v));
+    opposed.emplace_back(p, v * v * v + 10.0 * v);  // increasing in v
+  }
+  const SurrogateRanking a = surrogate_ranking(g, aligned), o = surrogate_ranking(g, opposed);
+  EXPECT_EQ(a.sets, static_cast<long>(sets.size()));
+  EXPECT_NEAR(a.spearman, 1.0, 1e-12);
+  EXPECT_NEAR(o.spearman, -1.0, 1e-12);
+  // A diverged closed loop (+infinity) is left out, not ranked.
+  aligned.front().second = std::numeric_limits<double>::infinity();
+  const SurrogateRanking d = surrogate_ranking(g, aligned);
+  EXPECT_EQ(d.sets, static_cast<long>(sets.size()) - 1);
+  EXPECT_NEAR(d.spearman, 1.0, 1e-12);
+  // Against a brute-force Spearman of an unrelated objective.
+  std::vector<std::pair<Placement, double>> other;
+  std::vector<double> x, y;
+  for (size_t i = 0; i < sets.size(); ++i) {
+    const double f = std::sin(3.7 * static_cast<double>(i)) + 0.01 * sets[i].second;
+    other.emplace_back(sets[i].first, f);
+    x.push_back(f);
+    y.push_back(-sets[i].second);
+  }
+  EXPECT_DOUBLE_EQ(surrogate_ranking(g, other).spearman, spearman_rank_correlation(x, y));
+}

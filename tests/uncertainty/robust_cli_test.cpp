@@ -274,3 +274,28 @@ TEST(RobustCommand, BadInputExitsTwoNamingTheField) {
   EXPECT_NE(r.out.find("no \"uncertainty\" block"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(fs::path(f.out("bad")) / "optimize.json"));
 }
+
+TEST(RobustCommand, AnEnumerationRanksTheSurrogateAgainstEqForty) {
+  const auto& f = files();
+  const std::string base = "optimize " + f.bare.string() + " --count 2 --quiet --out ";
+  auto r = run_cli(base + f.out("rank_exhaustive") + " --method exhaustive");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const SearchRecord e = read_optimize_file(f.out("rank_exhaustive"));
+  ASSERT_TRUE(e.certificate && e.certificate->ranking);
+  // Every set of the enumeration has a finite eq. 40 on this stable column.
+  EXPECT_EQ(static_cast<std::uint64_t>(e.certificate->ranking->sets), e.search_space);
+  EXPECT_LE(std::abs(e.certificate->ranking->spearman), 1.0);
+  // A search that saw only some sets ranks nothing; with an exhaustive
+  // comparison it ranks the same sets the same way.
+  r = run_cli(base + f.out("rank_greedy") + " --method greedy");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const SearchRecord g = read_optimize_file(f.out("rank_greedy"));
+  ASSERT_TRUE(g.certificate);
+  EXPECT_FALSE(g.certificate->ranking);
+  r = run_cli(base + f.out("rank_compare") + " --method greedy --compare");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const SearchRecord c = read_optimize_file(f.out("rank_compare"));
+  ASSERT_TRUE(c.certificate && c.certificate->ranking);
+  EXPECT_EQ(c.certificate->ranking->sets, e.certificate->ranking->sets);
+  EXPECT_DOUBLE_EQ(c.certificate->ranking->spearman, e.certificate->ranking->spearman);
+}
