@@ -83,6 +83,7 @@ struct PaperOptions {
   std::string out = "out/paper";
   bool quick = false;
   bool render = true;
+  bool certify_beams = false;  // also enumerate the beams' C(30, 4) placements
   int threads = 0;
   std::uint64_t seed = 1;
   // Relative to the working folder, like every path the user gives: the
@@ -98,6 +99,7 @@ struct StudyPlan {
   double end_time_s = 30.0;             // the paper's 0 to 30 s
   AfsaOptions figure7;                  // 4 actuators, the paper's N = 180, MaxGen = 150
   bool certify_figure7 = true;          // exhaustive optimum over all C(24, 4) placements
+  bool certify_beams = false;           // the same for the beams' searches (C(30, 4) = 27,405)
   std::vector<std::pair<int, int>> table10;  // (fish, generations)
   int table10_seeds = 3;                // seeds per Table 10 case: figure7.seed, +1, ...
   AfsaOptions table11;                  // 3..7 actuators, the paper's 50 fish, 100 generations
@@ -116,6 +118,7 @@ struct StudyPlan {
 
 StudyPlan make_plan(const PaperOptions& o, const reports::PaperTables& paper) {
   StudyPlan p;
+  p.certify_beams = o.certify_beams;
   p.figure7.seed = p.table11.seed = o.seed;
   p.figure7.threads = p.table11.threads = o.threads;
   p.table11.fish = 50;
@@ -394,17 +397,34 @@ std::vector<SearchResult> budget_baselines(int n, int count, EvaluationCache& sh
 // AFSA with the paper's smallest setting (30 fish x 30 generations, Table 10)
 // on the linear model, written as `optimize`
 // writes it (afsa_4/), and its FMPC run.
-void search_beam(Structure& s, const AfsaOptions& a, const Log& log) {
+// With `certify`, every placement is enumerated too (the certified optimum,
+// and the Gramian surrogate's ranking over all of them), as for Figure 7.
+void search_beam(Structure& s, const AfsaOptions& a, bool certify, const Log& log) {
   PlacementProblem problem(s.model(), PlacementObjectiveSpec{});
   EvaluationCache shared([&problem](const Placement& x) { return problem(x); });
   EvaluationCache cache([&shared](const Placement& x) { return shared(x); });
-  const int count = 4;
+  const int count = 4, n = problem.candidate_count();
   SearchRecord out = search_description(problem, s.model_path, s.model().name, count);
-  const SearchResult result = afsa_search(problem.candidate_count(), count, cache, a, Progress{});
+  const SearchResult result = afsa_search(n, count, cache, a, Progress{});
   out.settings = afsa_search_settings(a, 0.0, s.model());
   out.settings.store_placements_before = 0;
   record_search(out, result);
-  record_comparison(out, result, budget_baselines(problem.candidate_count(), count, shared, result, a));
+  std::vector<SearchResult> others;
+  if (certify) {
+    log(s.model().name + ": exhaustive search over all " + std::to_string(binomial(n, count)) + " placements");
+    EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
+    ExhaustiveOptions e;
+    e.threads = a.threads;
+    ProgressReporter bar("paper exhaustive " + s.key, "placements", log.quiet());
+    others.push_back(exhaustive_search(n, count, ecache, e, [&bar](long d, long t, double b) { bar(d, t, b); }));
+  }
+  for (SearchResult& b : budget_baselines(n, count, shared, result, a)) others.push_back(std::move(b));
+  record_comparison(out, result, others);
+  if (certify) try {
+      out.certificate = certificate_of(problem, placement::SurrogateKind::LogDet, result.best, count, &shared);
+    } catch (const std::invalid_argument& e) {
+      log(std::string("no certificate: ") + e.what());
+    }
   const std::vector<std::string> best = problem.labels(result.best);
   record_runs(out, problem, result.best);
   write_optimize_file((s.dir / "afsa_4").string(), out);
@@ -848,8 +868,8 @@ int run_paper(const PaperOptions& given) {
     run_beam(*structures[1], assets.paper, log);
   });
   timings.run("optimize: beams (AFSA, 4 actuators)", [&] {
-    search_beam(*structures[0], plan.beams, log);
-    search_beam(*structures[1], plan.beams, log);
+    search_beam(*structures[0], plan.beams, plan.certify_beams, log);
+    search_beam(*structures[1], plan.beams, plan.certify_beams, log);
   });
   nlohmann::json tied = nlohmann::json::object();
   run_tower(*structures[2], plan, assets.paper, log, timings, seeds, tied);
@@ -936,6 +956,9 @@ const RegisterCommand kRegister{
           ->capture_default_str();
       sub.add_flag("--quick", o->quick, "Shorter runs, smaller searches, fewer frames (under a minute)");
       sub.add_flag("!--no-render", o->render, "Skip the rendered frames");
+      sub.add_flag("--certify-beams", o->certify_beams,
+                   "Also enumerate every placement of the beams' 4 actuators (C(30, 4) = 27,405 closed-loop runs "
+                   "per beam, about half a minute each on two cores) for a certified optimum, as Figure 7's is");
       sub.add_option("--threads", o->threads, "Worker threads of the searches (0: all cores)")
           ->check(CLI::NonNegativeNumber)
           ->capture_default_str();
