@@ -364,6 +364,76 @@ for (const width of [390, 1440]) {
   });
 }
 
+for (const width of [390, 1440]) {
+  test(`no text clipped at ${width} px, every block open`, async () => {
+    const { page, problems, context } = await open(width, 900);
+    await page.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+    // let the charts and views resize to their opened blocks
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    const clipped = await page.evaluate(() => {
+      const out = [];
+      const name = (el) => `${el.tagName.toLowerCase()}${el.id ? '#' + el.id : ''}${el.className && typeof el.className === 'string' ? '.' + el.className.split(' ')[0] : ''}`;
+      const cuts = (o) => o === 'hidden' || o === 'clip';
+      const scrolls = (o) => o === 'auto' || o === 'scroll';
+      // 1. Text cut by a box that hides its overflow (no scroll bar to reach it).
+      const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        // (the skip link is hidden on purpose until it has the focus)
+        if (!n.textContent.trim() || !n.parentElement || n.parentElement.closest('svg, script, style, noscript, .skip-link'))
+          continue;
+        const range = document.createRange();
+        range.selectNodeContents(n);
+        const r = range.getBoundingClientRect();
+        if (r.width === 0 || r.height === 0) continue;
+        for (let p = n.parentElement; p && p !== document.body; p = p.parentElement) {
+          const cs = getComputedStyle(p);
+          const b = p.getBoundingClientRect();
+          if ((cuts(cs.overflowX) && (r.left < b.left - 1 || r.right > b.right + 1)) ||
+              (cuts(cs.overflowY) && (r.top < b.top - 1 || r.bottom > b.bottom + 1))) {
+            out.push(`"${n.textContent.trim().slice(0, 40)}" cut by ${name(p)}`);
+            break;
+          }
+          if (scrolls(cs.overflowX) || scrolls(cs.overflowY)) break;  // reachable by scrolling
+        }
+      }
+      // 2. Captions and notes read whole inside a scrolling box, not by scrolling it.
+      for (const c of document.querySelectorAll('caption, figcaption, p.note, .chart-title')) {
+        const r = c.getBoundingClientRect();
+        if (r.width === 0) continue;
+        for (let p = c.parentElement; p && p !== document.body; p = p.parentElement) {
+          const cs = getComputedStyle(p);
+          if (!scrolls(cs.overflowX)) continue;
+          const b = p.getBoundingClientRect();
+          if (r.left < b.left - 1 || r.right > b.left + p.clientWidth + 1)
+            out.push(`${name(c)} "${c.textContent.trim().slice(0, 40)}" wider than its scroll box ${name(p)}`);
+          break;
+        }
+      }
+      // A table's box takes the width it is given (it is a size container,
+      // so it must not sit where its width would come from its content).
+      for (const w of document.querySelectorAll('.table-wrap')) {
+        const t = w.querySelector('table');
+        if (w.getBoundingClientRect().width === 0 || !t) continue;
+        if (w.clientWidth < Math.min(t.getBoundingClientRect().width, 200) - 1)
+          out.push(`${name(t)} in a box ${w.clientWidth} px wide`);
+      }
+      // 3. SVG text inside its picture.
+      for (const t of document.querySelectorAll('svg text')) {
+        const svg = t.ownerSVGElement;
+        if (!svg || svg.getBoundingClientRect().width === 0) continue;
+        const r = t.getBoundingClientRect(), b = svg.getBoundingClientRect();
+        if (r.width === 0) continue;
+        if (r.left < b.left - 1 || r.right > b.right + 1 || r.top < b.top - 1 || r.bottom > b.bottom + 1)
+          out.push(`svg text "${t.textContent.trim().slice(0, 40)}" outside its picture`);
+      }
+      return out;
+    });
+    assert.deepEqual(clipped.slice(0, 20), [], `${clipped.length} clipped text(s)`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
+
 test('prints to a multi-page PDF with the charts and no contents column over the text', async () => {
   const { page, problems } = desktop;
   await page.emulateMedia({ media: 'print' });
