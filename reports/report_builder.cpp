@@ -1011,7 +1011,13 @@ class Page {
         const std::string check = now.empty() ? "" : (now == recorded ? " (the file now: the same)" : " (the file now differs: " + now + ")");
         t.body.push_back({th("Model " + it.key() + ": " + file + ", SHA-256"), td(recorded + check, now.empty() || now == recorded ? "mono" : "mono warn")});
       }
-    return t.to_html();
+    // Collapsed like the other metadata, its gist in the summary line.
+    std::string gist;
+    if (m.contains("build") && m["build"].is_object() && !text(m["build"], "commit").empty())
+      gist = "commit " + text(m["build"], "commit").substr(0, 12);
+    if (!text(m, "date").empty()) gist += (gist.empty() ? "" : ", ") + text(m, "date");
+    return "<details class=\"metadata\"><summary>Reproducibility" + (gist.empty() ? "" : " (" + escape_html(gist) + ")") +
+           ": versions, command line, model hashes</summary>" + t.to_html() + "</details>";
   }
 
   std::string glossary() {

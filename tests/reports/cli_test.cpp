@@ -85,7 +85,11 @@ TEST(PaperCommand, RefusesAFolderItDidNotWrite) {
 TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
   ScratchDir dir;
   fs::path out = dir / "paper";
-  ASSERT_EQ(cli("paper --quick --models '" TENSEGRITY_SOURCE_DIR "/models' --out '" + out.string() + "'", dir / "log"), 0) << read_text_file((dir / "log").string());
+  // --certify-beams: the beams' searches are rated against every placement too.
+  ASSERT_EQ(cli("paper --quick --certify-beams --models '" TENSEGRITY_SOURCE_DIR "/models' --out '" + out.string() + "'",
+                dir / "log"),
+            0)
+      << read_text_file((dir / "log").string());
   ASSERT_TRUE(fs::exists(out / "report.html"));
   ReportInput in = collect_report({out.string()});
   ASSERT_EQ(in.structures.size(), 3u);
@@ -105,8 +109,26 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
       EXPECT_NEAR(*n.control_rate, (unc.max_abs(id) - n.max_abs_m) / unc.max_abs(id), 1e-12) << id;
     }
     EXPECT_TRUE(b->check.has_value());
-    // Without --certify-beams the beams' spaces are not enumerated.
-    for (const auto& o : b->optimizations) EXPECT_FALSE(std::isfinite(o.exhaustive_optimum())) << b->title;
+    // The beams' certified optimum (--certify-beams): no search below it,
+    // and no FMPC run of the study with 4 actuators (Table 5's policies, the
+    // AFSA best: simulate's code path, not the search's) below it either.
+    const OptimizeResult* search = nullptr;
+    for (const auto& o : b->optimizations)
+      if (o.afsa()) search = &o;
+    ASSERT_NE(search, nullptr) << b->title;
+    const double optimum = search->exhaustive_optimum();
+    ASSERT_TRUE(std::isfinite(optimum)) << b->title;
+    EXPECT_EQ(search->search_space, 27405u);
+    EXPECT_GE(search->best_objective(), optimum * (1 - 1e-12)) << b->title;
+    int four = 0;
+    for (const auto& c : b->cases) {
+      if (c.actuators().size() != 4) continue;
+      ++four;
+      EXPECT_GE(c.objective(), optimum * (1 - 1e-9)) << b->title << " " << c.dir;
+    }
+    EXPECT_GE(four, 5) << b->title;
+    ASSERT_TRUE(search->certificate && search->certificate->ranking) << b->title;
+    EXPECT_EQ(search->certificate->ranking->sets, 27405);
   }
   const StructureReport* tower = in.by_role(kRoleTower);
   ASSERT_NE(tower, nullptr);
@@ -222,38 +244,3 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
   EXPECT_EQ(run_browser_check(check, &log), 0) << log;
 }
 
-TEST(PaperCommand, CertifyBeamsEnumeratesEveryPlacementOfTheBeams) {
-  ScratchDir dir;
-  fs::path out = dir / "paper";
-  ASSERT_EQ(cli("paper --quick --no-render --certify-beams --models '" TENSEGRITY_SOURCE_DIR "/models' --out '" +
-                    out.string() + "'",
-                dir / "log"),
-            0)
-      << read_text_file((dir / "log").string());
-  ReportInput in = collect_report({out.string()});
-  for (const char* role : {kRoleStandardBeam, kRoleClusteredBeam}) {
-    const StructureReport* b = in.by_role(role);
-    ASSERT_NE(b, nullptr);
-    const OptimizeResult* search = nullptr;
-    for (const auto& o : b->optimizations)
-      if (o.afsa()) search = &o;
-    ASSERT_NE(search, nullptr) << role;
-    const double optimum = search->exhaustive_optimum();
-    ASSERT_TRUE(std::isfinite(optimum)) << role;
-    EXPECT_EQ(search->search_space, 27405u);
-    EXPECT_GE(search->best_objective(), optimum * (1 - 1e-12)) << role;
-    // A second code path: every 4-actuator FMPC run of the study (Table 5's
-    // policies, the AFSA best) is one of the enumerated placements, so none
-    // may lie below the certified optimum, and the AFSA best's run equals
-    // the search's value of it.
-    int runs = 0;
-    for (const auto& c : b->cases) {
-      if (c.actuators().size() != 4 || c.result.plant != PlantKind::Linear) continue;
-      ++runs;
-      EXPECT_GE(c.objective(), optimum * (1 - 1e-9)) << role << " " << c.dir;
-    }
-    EXPECT_GE(runs, 5) << role;
-    ASSERT_TRUE(search->certificate && search->certificate->ranking) << role;
-    EXPECT_EQ(search->certificate->ranking->sets, 27405);
-  }
-}
