@@ -189,7 +189,8 @@ std::string case_folder(const std::vector<std::string>& labels) {
 // One model with its control problem, built once and shared by its runs.
 struct Structure {
   std::string key, role, model_path;
-  std::unique_ptr<ControlProblem> problem;
+  std::unique_ptr<ControlProblem> problem;  // on the model's analysis.prestress state
+  PrestressRecord prestress;                // its result.json block, as `simulate` writes it
   double setup_s = 0.0;
   const Model& model() const { return problem->model(); }
   fs::path dir;
@@ -218,6 +219,7 @@ std::string write_case(Structure& s, const ActuatorSet& actuators) {
   CaseInfo info;
   info.model_path = s.model_path;
   info.setup_s = s.setup_s;
+  info.prestress = s.prestress;
   const SimulationRecord rec = record_case(*s.problem, run, info);
   const std::string folder = case_folder(rec.history.actuator_labels);
   write_simulation((s.dir / folder).string(), rec);
@@ -308,7 +310,11 @@ std::unique_ptr<Structure> load_structure(const PaperOptions& o, const StudyPlan
   s.model_path = path;
   s.dir = fs::path(o.out) / key;
   const auto t = Clock::now();
-  s.problem = std::make_unique<ControlProblem>(model, problem_options(model));
+  // The state the model's analysis.prestress names, as `simulate` forms it
+  // (the bundled models give their prestress as-given).
+  const PrestressState state = prestress_state(model, model.analysis.prestress);
+  s.prestress = prestress_record(state);
+  s.problem = std::make_unique<ControlProblem>(state.model, problem_options(state.model));
   s.setup_s = std::chrono::duration<double>(Clock::now() - t).count();
   return owned;
 }
@@ -599,7 +605,6 @@ void run_robust(Structure& s, const StudyPlan& plan, const Log& log) {
   SearchSpec spec;
   spec.model = s.model_path;
   spec.analysis.end_time = plan.end_time_s;
-  spec.analysis.prestress = PrestressMode::AsGiven;  // as every other tower run of the study
   spec.count = 4;
   spec.method = SearchMethod::GreedySwap;
   spec.robust = "cvar:0.9";
@@ -632,6 +637,7 @@ void run_sensitivity(const Structure& s, const std::vector<int>& paper_set, cons
     CaseInfo info;
     info.model_path = s.model_path;
     info.label = "sensitivity: " + parameter + " " + value;
+    info.prestress = s.prestress;
     const SimulationRecord rec = record_case(problem, r, info);
     write_simulation((dir / parameter / value).string(), rec);
     ++runs;

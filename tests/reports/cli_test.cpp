@@ -7,6 +7,7 @@
 #include "reports/headline.hpp"
 #include "reports/html.hpp"
 #include "reports/report_builder.hpp"
+#include "solver/io/json_file.hpp"
 #include "solver/io/optimize_files.hpp"
 #include "solver/io/result_files.hpp"
 #include "synthetic_study.hpp"
@@ -129,6 +130,26 @@ TEST(PaperCommand, QuickStudyRunsEveryCaseAndOpensCleanInChromium) {
     EXPECT_GE(four, 5) << b->title;
     ASSERT_TRUE(search->certificate && search->certificate->ranking) << b->title;
     EXPECT_EQ(search->certificate->ranking->sets, 27405);
+  }
+  // A paper case is `simulate` of the same spec: result.json field by field
+  // (timings aside) and history.csv byte for byte.
+  {
+    const fs::path again = dir / "simulate";
+    ASSERT_EQ(cli("simulate '" TENSEGRITY_SOURCE_DIR "/models/standard_beam.json' --actuators n28,n31,n32,n33 "
+                  "--end-time 6 --quiet --out '" + again.string() + "'",
+                  dir / "log_simulate"),
+              0)
+        << read_text_file((dir / "log_simulate").string());
+    const fs::path paper_case = out / "standard_beam" / "fmpc_n28_n31_n32_n33";
+    nlohmann::json a = read_json_file((paper_case / "result.json").string());
+    nlohmann::json b = read_json_file((again / "result.json").string());
+    for (auto* j : {&a, &b}) {
+      j->erase("setup_time_s");
+      j->erase("wall_time_s");
+    }
+    EXPECT_TRUE(a.contains("prestress"));
+    EXPECT_EQ(a.dump(1), b.dump(1));
+    EXPECT_EQ(read_text_file((paper_case / "history.csv").string()), read_text_file((again / "history.csv").string()));
   }
   const StructureReport* tower = in.by_role(kRoleTower);
   ASSERT_NE(tower, nullptr);
