@@ -138,11 +138,11 @@ std::string robust_table_html(const RobustRecord& r, const std::string& id) {
   t.head.push_back({th("Set"), th("Actuators"), th("Eq. 40, exact model"), th("Criterion " + r.criterion),
                     th("Mean"), th("Median"), th("95 %"), th("Worst")});
   const auto row = [&](const std::string& name, const RatedPlacement& p) {
-    t.body.push_back({td(name), td(format_actuators(p.actuators)), td(box_num(p.nominal, "%.5g"), "num"),
-                      td(box_num(p.criterion, "%.5g"), "num"), td(box_num(p.distribution.mean, "%.5g"), "num"),
-                      td(box_num(box_quantile(p.distribution, 0.5), "%.5g"), "num"),
-                      td(box_num(box_quantile(p.distribution, 0.95), "%.5g"), "num"),
-                      td(box_num(p.distribution.worst, "%.5g"), "num")});
+    t.body.push_back({td(name), td(format_actuators(p.actuators)), td(box_num(p.nominal, "%.4g"), "num"),
+                      td(box_num(p.criterion, "%.4g"), "num"), td(box_num(p.distribution.mean, "%.4g"), "num"),
+                      td(box_num(box_quantile(p.distribution, 0.5), "%.4g"), "num"),
+                      td(box_num(box_quantile(p.distribution, 0.95), "%.4g"), "num"),
+                      td(box_num(p.distribution.worst, "%.4g"), "num")});
   };
   if (r.model_set) row("the model's own", *r.model_set);
   row("nominal optimum", r.nominal_set);
@@ -211,7 +211,7 @@ std::string certificate_table_html(const std::vector<OptimizeResult>& searches, 
     t.body.push_back({td(std::string(o.robust ? "robust " : "") + search_method_name(o.method()) + ", " +
                          std::to_string(o.actuator_count) + " actuators"),
                       td(format_actuators(c.chosen)), td(c.surrogate), td(std::to_string(c.modes), "num"),
-                      td(box_num(c.chosen_value, "%.6g"), "num"), td(box_num(c.bound, "%.6g"), "num"),
+                      td(box_num(c.chosen_value, "%.4g"), "num"), td(box_num(c.bound, "%.4g"), "num"),
                       td(box_num(c.gap, "%.4g"), "num"), td(format_actuators(c.surrogate_greedy)),
                       td(box_num(c.surrogate_greedy_gap, "%.4g"), "num"),
                       td(c.ranking ? box_num(c.ranking->spearman, "%.2f") : "-", "num")});
