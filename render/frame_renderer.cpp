@@ -7,9 +7,13 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -49,6 +53,20 @@ GLuint link(const std::string& vert, const std::string& frag) {
     throw std::runtime_error("render: shaders " + vert + " + " + frag + " do not link: " + log);
   }
   return p;
+}
+
+// llvmpipe's vertex stage mallocs a buffer for the vertices of every draw call
+// and frees it when the call is done: a few MB a frame for the overlay's plot
+// curves. glibc's default thresholds hand such blocks back to the kernel on
+// free (munmap, or trimming the heap), so every frame faulted them in again:
+// a fifth of the render's CPU time, most of it in the kernel. Keeping freed
+// memory in the heap costs at most the largest frame's worth of it.
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // blocks up to 32 MiB from the heap (glibc's maximum)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);  // the heap shrinks only past 256 MiB of free space at its top
+  });
 }
 
 // Overlay fonts: DejaVu (Debian's fonts-dejavu-core), else ImGui's built-in.
@@ -186,6 +204,7 @@ FrameRenderer::FrameRenderer(const FrameSettings& settings) : impl_(std::make_un
   if (settings.msaa_samples < 0 || settings.msaa_samples > 16)
     bad_render_option("--msaa", "must be 0, 2 or 4");
   impl_->settings = settings;
+  keep_freed_memory();
   impl_->context = create_gl_context(settings.backend);
   if (settings.msaa_samples > 0) {
     GLint max_samples = 0;
@@ -319,7 +338,11 @@ void FrameRenderer::end_frame(Image& out) {
   for (int y = 0; y < h; ++y) {  // GL rows run bottom to top
     const std::uint8_t* src = m.readback.data() + static_cast<size_t>(h - 1 - y) * w * 4;
     std::uint8_t* dst = out.pixel(0, y);
-    for (int x = 0; x < w; ++x, src += 4, dst += 3) dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+    // Four bytes a pixel, the next pixel overwriting the alpha byte: one load
+    // and one store each instead of three of a byte (the last pixel of a row
+    // takes its three bytes alone, not to spill into the next row).
+    for (int x = 0; x + 1 < w; ++x, src += 4, dst += 3) std::memcpy(dst, src, 4);
+    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
   }
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " in a frame");
