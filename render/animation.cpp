@@ -4,6 +4,7 @@
 #include "render/option_error.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -28,13 +29,18 @@ std::string direction_name(const Eigen::Vector3d& d) {
   return buf;
 }
 
+std::uint64_t next_backdrop_key() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+
 const unsigned kText = to_imgui(palette::text);
 const unsigned kMuted = to_imgui(rgb_hex(0x6b6b6b));
 
 }  // namespace
 
 Animation::Animation(const Model& model, std::vector<ResultSeries> cases, const AnimationOptions& options)
-    : model_(model), cases_(std::move(cases)), options_(options) {
+    : model_(model), cases_(std::move(cases)), options_(options), backdrop_key_(next_backdrop_key()) {
   if (options_.width <= 0 || options_.height <= 0)
     bad_render_option("--width/--height", "frame size " + std::to_string(options_.width) + "x" +
                                               std::to_string(options_.height) + " must be positive");
@@ -258,19 +264,41 @@ void Animation::draw(FrameRenderer& renderer, int k, Image& out) const {
   const double t = frame_time(k);
   const std::vector<StructureState> states = this->states(t);
 
-  renderer.begin_frame(palette::background);
-  OverlayStyle s{renderer.font(false), renderer.font(true), renderer.font_px(), options_.height / 720.0f};
+  const bool backdrop = renderer.backdrop_supported();
+  if (backdrop && !renderer.begin_frame_from_backdrop(backdrop_key_)) {
+    draw_backdrop(renderer, states);
+    if (!renderer.begin_frame_from_backdrop(backdrop_key_))
+      throw std::logic_error("render: the renderer did not keep the backdrop");
+  }
+  if (!backdrop) renderer.begin_frame(palette::background);
+  const OverlayStyle s = overlay_style(renderer);
   ImDrawList* dl = renderer.overlay();
   for (size_t p = 0; p < states.size(); ++p) {
     auto positions = deformed_positions(model_, states[p], scale_);
     const ActuatorSet& actuators = cases_.empty() ? model_.control.default_actuators : cases_[p].actuators;
     SceneGeometry g = build_scene(model_, positions, states[p].element_force, actuators, style_);
-    g.underlay.insert(g.underlay.begin(), grid_.begin(), grid_.end());
+    if (backdrop) g.fixed_underlay.clear();  // in the backdrop
+    else g.fixed_underlay.insert(g.fixed_underlay.begin(), grid_.begin(), grid_.end());
     renderer.draw_scene(cameras_[p], g);
     annotate_panel(dl, s, int(p), states[p], positions);
   }
-  if (options_.hud) draw_hud(dl, s, t, states);
+  if (options_.hud) draw_hud(dl, s, t, states, backdrop ? Layers::Changing : Layers::All);
   renderer.end_frame(out);
+}
+
+OverlayStyle Animation::overlay_style(const FrameRenderer& renderer) const {
+  return {renderer.font(false), renderer.font(true), renderer.font_px(), options_.height / 720.0f};
+}
+
+void Animation::draw_backdrop(FrameRenderer& renderer, const std::vector<StructureState>& states) const {
+  renderer.begin_frame(palette::background);
+  SceneGeometry g;
+  g.fixed_underlay = grid_;
+  const std::vector<Capsule> ghost = ghost_capsules(model_, style_);
+  g.fixed_underlay.insert(g.fixed_underlay.end(), ghost.begin(), ghost.end());
+  for (size_t p = 0; p < states.size(); ++p) renderer.draw_scene(cameras_[p], g);
+  if (options_.hud) draw_hud(renderer.overlay(), overlay_style(renderer), 0.0, states, Layers::Fixed);
+  renderer.keep_backdrop(backdrop_key_);
 }
 
 void Animation::annotate_panel(ImDrawList* dl, const OverlayStyle& s, int panel, const StructureState& state,
@@ -336,37 +364,48 @@ void Animation::annotate_panel(ImDrawList* dl, const OverlayStyle& s, int panel,
   dl->PopClipRect();
 }
 
-void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t,
-                         const std::vector<StructureState>& states) const {
+// Fixed: what lies outside the panels (where the scene never draws) and is
+// the same in every frame. Changing: the time, the panels' separators (on
+// the panels' edges) and the plots' curves and values.
+void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
+                         Layers layers) const {
   const float u = s.unit, pad = 10.0f * u;
   const Layout& l = layout_;
   // Title block.
-  draw_text(dl, s, ImVec2(pad, l.header.y0 + 0.3f * s.font_px), kText, model_.name, true, 1.15f);
-  std::string sub;
-  if (cases_.empty()) {
-    sub = "prestressed, at rest";
-  } else {
-    sub = "t = " + format("%.2f s", t);
-    sub += scale_ == 1.0 ? "    displacements true to scale"
-                         : "    displacements x " + format("%g", scale_) + (automatic_scale() ? " (auto)" : "");
+  if (draws_fixed(layers)) draw_text(dl, s, ImVec2(pad, l.header.y0 + 0.3f * s.font_px), kText, model_.name, true, 1.15f);
+  if (draws_changing(layers)) {
+    std::string sub;
+    if (cases_.empty()) {
+      sub = "prestressed, at rest";
+    } else {
+      sub = "t = " + format("%.2f s", t);
+      sub += scale_ == 1.0 ? "    displacements true to scale"
+                           : "    displacements x " + format("%g", scale_) + (automatic_scale() ? " (auto)" : "");
+    }
+    draw_text(dl, s, ImVec2(pad, l.header.y0 + 1.55f * s.font_px), kMuted, sub);
   }
-  draw_text(dl, s, ImVec2(pad, l.header.y0 + 1.55f * s.font_px), kMuted, sub);
   // Panel labels.
-  for (size_t p = 0; p < cases_.size(); ++p) {
-    const Viewport& vp = cameras_[p].viewport;
-    std::string label = cases_[p].result().case_label;
-    ImVec2 ts = text_size(s, label, true);
-    draw_text(dl, s, ImVec2(vp.x + 0.5f * (vp.width - ts.x), l.scene.y0 + 0.1f * s.font_px),
-              to_imgui(case_colour(int(p))), label, true);
-  }
-  if (cases_.size() > 1)
+  if (draws_fixed(layers))
+    for (size_t p = 0; p < cases_.size(); ++p) {
+      const Viewport& vp = cameras_[p].viewport;
+      std::string label = cases_[p].result().case_label;
+      ImVec2 ts = text_size(s, label, true);
+      draw_text(dl, s, ImVec2(vp.x + 0.5f * (vp.width - ts.x), l.scene.y0 + 0.1f * s.font_px),
+                to_imgui(case_colour(int(p))), label, true);
+    }
+  if (cases_.size() > 1 && draws_changing(layers))
     for (size_t p = 1; p < cases_.size(); ++p) {
       float x = float(cameras_[p].viewport.x);
       dl->AddLine(ImVec2(x, l.scene.y0 + 4 * u), ImVec2(x, l.scene.y1 - 4 * u), to_imgui(rgb_hex(0xdddddd)), 1.0f);
     }
+  if (draws_fixed(layers)) draw_legend(dl, s);
+  if (!cases_.empty()) draw_plots(dl, s, t, states, layers);
+}
 
+void Animation::draw_legend(ImDrawList* dl, const OverlayStyle& s) const {
+  const float u = s.unit;
   // Legend column: colour bar, then the symbols.
-  const Rect& g = l.legend;
+  const Rect& g = layout_.legend;
   float x = g.x0 + 4.0f * u;
   Rect bar{x, g.y0 + 1.9f * s.font_px, x + 14.0f * u, g.y0 + 1.9f * s.font_px + 0.42f * g.height()};
   NiceRange shown{style_.force_range.lo / force_unit_, style_.force_range.hi / force_unit_,
@@ -429,9 +468,13 @@ void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t,
       dl->AddCircle(ImVec2(0.5f * (a.x + b.x), b.y), 5.0f * u, to_imgui(case_colour(0)), 0, std::max(1.5f, 2.2f * u));
     });
 
-  // Plots up to the current time.
-  if (cases_.empty()) return;
-  const Rect& pr = l.plots;
+}
+
+// Plots up to the current time.
+void Animation::draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
+                           Layers layers) const {
+  const float pad = 10.0f * s.unit;
+  const Rect& pr = layout_.plots;
   float split = any_actuators_ ? pr.x0 + 0.5f * pr.width() : pr.x1;
   std::string dir = direction_name(cases_[0].result().observed_direction);
   auto value = [](double v, double step) {
@@ -458,7 +501,7 @@ void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t,
     disp.series.push_back(std::move(ser));
   }
   disp.x.step = nice_range(plot_t_.lo, plot_t_.hi, 7).step;
-  draw_plot(dl, disp, s);
+  draw_plot(dl, disp, s, layers);
   if (!any_actuators_) return;
   PlotSpec act;
   act.rect = {split + pad, pr.y0 + 0.4f * pad, pr.x1 - pad, pr.y1 - 0.5f * pad};
@@ -488,7 +531,7 @@ void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t,
       act.series.push_back(std::move(ser));
     }
   }
-  draw_plot(dl, act, s);
+  draw_plot(dl, act, s, layers);
 }
 
 }  // namespace tensegrity::render

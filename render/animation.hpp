@@ -12,6 +12,7 @@
 #include "render/scene.hpp"
 #include "solver/model/model.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,7 +63,16 @@ class Animation {
   std::vector<StructureState> states(double t) const;
   void annotate_panel(ImDrawList* dl, const OverlayStyle& s, int panel, const StructureState& state,
                       const std::vector<Eigen::Vector3d>& positions) const;
-  void draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states) const;
+  void draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
+                Layers layers) const;
+  void draw_legend(ImDrawList* dl, const OverlayStyle& s) const;
+  void draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
+                  Layers layers) const;
+  // The renderer's backdrop for this animation: background, ground grid,
+  // ghost and the HUD's fixed parts, none of which any frame draws over but
+  // through the same sequence of blends (draw() takes the rest).
+  void draw_backdrop(FrameRenderer& renderer, const std::vector<StructureState>& states) const;
+  OverlayStyle overlay_style(const FrameRenderer& renderer) const;
 
   const Model& model_;
   std::vector<ResultSeries> cases_;
@@ -86,6 +96,7 @@ class Animation {
   Layout layout_;
   std::vector<Camera> cameras_;
   std::vector<Capsule> grid_;
+  std::uint64_t backdrop_key_;        // names this animation's backdrop in a shared renderer
 };
 
 }  // namespace tensegrity::render

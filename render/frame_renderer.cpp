@@ -83,6 +83,9 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlContext> context;
   GLuint scene_fbo = 0, scene_colour = 0, scene_depth = 0;    // multisampled when msaa > 0
   GLuint final_fbo = 0, final_colour = 0, final_depth = 0;
+  GLuint backdrop_fbo = 0, backdrop_colour = 0;               // made by the first keep_backdrop
+  std::uint64_t backdrop_key = 0;
+  bool has_backdrop = false;
   GLuint program = 0, vao = 0, corner_vbo = 0, instance_vbo = 0;
   size_t instance_capacity = 0;
   struct {
@@ -120,6 +123,33 @@ struct FrameRenderer::Impl {
     make(final_fbo, final_colour, final_depth, 0);
     if (n > 0) make(scene_fbo, scene_colour, scene_depth, n);
     else scene_fbo = final_fbo;
+  }
+
+  // Colour of the whole frame from one framebuffer to another (scissor off:
+  // it would clip the copy).
+  void copy_colour(GLuint from, GLuint to) const {
+    const int w = settings.width, h = settings.height;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+
+  void make_backdrop() {
+    glGenFramebuffers(1, &backdrop_fbo);
+    glGenRenderbuffers(1, &backdrop_colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, backdrop_colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, settings.width, settings.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, backdrop_colour);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("render: backdrop framebuffer is incomplete");
+  }
+
+  void new_imgui_frame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::GetIO().DeltaTime = 1.0f / 25.0f;
+    ImGui::NewFrame();
   }
 
   void make_program() {
@@ -227,6 +257,8 @@ FrameRenderer::~FrameRenderer() {
       ImGui_ImplOpenGL3_Shutdown();
       ImGui::DestroyContext(m.imgui);
     }
+    if (m.backdrop_fbo) glDeleteFramebuffers(1, &m.backdrop_fbo);
+    if (m.backdrop_colour) glDeleteRenderbuffers(1, &m.backdrop_colour);
     glDeleteProgram(m.program);
     glDeleteBuffers(1, &m.corner_vbo);
     glDeleteBuffers(1, &m.instance_vbo);
@@ -255,10 +287,41 @@ void FrameRenderer::begin_frame(const Rgb& background) {
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGuiIO& io = ImGui::GetIO();
-  io.DeltaTime = 1.0f / 25.0f;
-  ImGui::NewFrame();
+  m.new_imgui_frame();
+}
+
+bool FrameRenderer::backdrop_supported() const {
+  return impl_->settings.backdrop && impl_->scene_fbo == impl_->final_fbo;
+}
+
+void FrameRenderer::keep_backdrop(std::uint64_t key) {
+  auto& m = *impl_;
+  if (!backdrop_supported()) throw std::logic_error("render: this renderer keeps no backdrop");
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  glViewport(0, 0, m.settings.width, m.settings.height);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!m.backdrop_fbo) m.make_backdrop();
+  m.copy_colour(m.final_fbo, m.backdrop_fbo);
+  m.backdrop_key = key;
+  m.has_backdrop = true;
+  GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " in a backdrop");
+}
+
+bool FrameRenderer::begin_frame_from_backdrop(std::uint64_t key) {
+  auto& m = *impl_;
+  if (!backdrop_supported() || !m.has_backdrop || m.backdrop_key != key) return false;
+  m.context->make_current();
+  ImGui::SetCurrentContext(m.imgui);
+  m.copy_colour(m.backdrop_fbo, m.final_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  glViewport(0, 0, m.settings.width, m.settings.height);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  m.new_imgui_frame();
+  return true;
 }
 
 void FrameRenderer::draw_scene(const Camera& cam, const SceneGeometry& g) {
@@ -285,12 +348,14 @@ void FrameRenderer::draw_scene(const Camera& cam, const SceneGeometry& g) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
 
-  // Underlay (grid, ghost): behind everything, so it writes no depth.
-  if (!g.underlay.empty()) {
+  // Underlay (grid, ghost, halos): behind everything, so it writes no depth.
+  if (!g.fixed_underlay.empty() || !g.underlay.empty()) {
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
-    m.upload(g.underlay);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(g.underlay.size()));
+    m.sorted.assign(g.fixed_underlay.begin(), g.fixed_underlay.end());
+    m.sorted.insert(m.sorted.end(), g.underlay.begin(), g.underlay.end());
+    m.upload(m.sorted);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m.sorted.size()));
   }
   // Structure, far to near: each edge fringe blends over what lies behind it.
   if (!g.solid.empty()) {

@@ -10,6 +10,7 @@
 #include "render/image.hpp"
 #include "render/scene.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,11 @@ struct FrameSettings {
   int msaa_samples = 0;          // 0: analytic anti-aliasing only; 2 or 4: also MSAA
   GlBackend backend = GlBackend::Auto;
   float font_px = 0.0f;          // 0: scaled with the frame height
+  // Frames may start from a backdrop, a copy of the layers every frame of a
+  // render draws alike, instead of drawing them again: the same pixels for
+  // less work. Without MSAA only (the overlay is drawn after the resolve).
+  // false draws every layer of every frame (tests compare the two).
+  bool backdrop = true;
 };
 
 // Overlay font size for a frame height (17 px at 720 lines, at least 11).
@@ -49,6 +55,15 @@ class FrameRenderer {
   float font_px() const;
   // Resolves, draws the overlay, reads the frame back (rows top to bottom).
   void end_frame(Image& out);
+
+  // The backdrop: begin_frame(), draw the fixed layers (scene and overlay),
+  // then keep_backdrop(key) instead of end_frame(); later frames start with
+  // begin_frame_from_backdrop(key), which is false (and does nothing) unless
+  // the backdrop kept last holds `key`. Keys name what was drawn: one per
+  // Animation, so a renderer shared by several never mixes their backdrops.
+  bool backdrop_supported() const;
+  void keep_backdrop(std::uint64_t key);
+  bool begin_frame_from_backdrop(std::uint64_t key);
 
  private:
   struct Impl;

@@ -67,7 +67,7 @@ void draw_axes_triad(ImDrawList* dl, const Camera& cam, ImVec2 o, float length, 
   }
 }
 
-void draw_plot(ImDrawList* dl, const PlotSpec& p, const OverlayStyle& s) {
+void draw_plot(ImDrawList* dl, const PlotSpec& p, const OverlayStyle& s, Layers layers) {
   const float u = s.unit;
   const float fs = 0.85f;
   // Room for tick labels on the left and below, title above.
@@ -76,28 +76,31 @@ void draw_plot(ImDrawList* dl, const PlotSpec& p, const OverlayStyle& s) {
   Rect r{p.rect.x0 + label_w + 10 * u, p.rect.y0 + 1.35f * s.font_px, p.rect.x1 - 8 * u,
          p.rect.y1 - 1.3f * s.font_px * fs - 6 * u};
   if (r.width() < 20 || r.height() < 20) return;
-  draw_text(dl, s, ImVec2(p.rect.x0, p.rect.y0), kText, p.title, true, 0.95f);
   auto X = [&](double t) { return float(r.x0 + p.x.fraction(t) * r.width()); };
   auto Y = [&](double v) { return float(r.y1 - p.y.fraction(v) * r.height()); };
-  for (double v : p.y.ticks()) {
-    float y = Y(v);
-    dl->AddLine(ImVec2(r.x0, y), ImVec2(r.x1, y), v == 0.0 ? kAxis : kGridLine, v == 0.0 ? 1.0f * u : 1.0f);
-    std::string l = tick_label(v, p.y.step);
-    ImVec2 ts = text_size(s, l, false, fs);
-    draw_text(dl, s, ImVec2(r.x0 - 5 * u - ts.x, y - 0.5f * ts.y), kMuted, l, false, fs);
+  if (draws_fixed(layers)) {
+    draw_text(dl, s, ImVec2(p.rect.x0, p.rect.y0), kText, p.title, true, 0.95f);
+    for (double v : p.y.ticks()) {
+      float y = Y(v);
+      dl->AddLine(ImVec2(r.x0, y), ImVec2(r.x1, y), v == 0.0 ? kAxis : kGridLine, v == 0.0 ? 1.0f * u : 1.0f);
+      std::string l = tick_label(v, p.y.step);
+      ImVec2 ts = text_size(s, l, false, fs);
+      draw_text(dl, s, ImVec2(r.x0 - 5 * u - ts.x, y - 0.5f * ts.y), kMuted, l, false, fs);
+    }
+    for (double t : p.x.ticks()) {
+      float x = X(t);
+      dl->AddLine(ImVec2(x, r.y1), ImVec2(x, r.y1 + 4 * u), kAxis, 1.0f);
+      std::string l = tick_label(t, p.x.step);
+      ImVec2 ts = text_size(s, l, false, fs);
+      draw_text(dl, s, ImVec2(x - 0.5f * ts.x, r.y1 + 5 * u), kMuted, l, false, fs);
+    }
+    {
+      ImVec2 ts = text_size(s, "t [s]", false, fs);
+      draw_text(dl, s, ImVec2(r.x1 - ts.x, r.y1 - ts.y - 2 * u), kMuted, "t [s]", false, fs);
+    }
+    dl->AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), kAxis, 0.0f, 0, 1.0f);
   }
-  for (double t : p.x.ticks()) {
-    float x = X(t);
-    dl->AddLine(ImVec2(x, r.y1), ImVec2(x, r.y1 + 4 * u), kAxis, 1.0f);
-    std::string l = tick_label(t, p.x.step);
-    ImVec2 ts = text_size(s, l, false, fs);
-    draw_text(dl, s, ImVec2(x - 0.5f * ts.x, r.y1 + 5 * u), kMuted, l, false, fs);
-  }
-  {
-    ImVec2 ts = text_size(s, "t [s]", false, fs);
-    draw_text(dl, s, ImVec2(r.x1 - ts.x, r.y1 - ts.y - 2 * u), kMuted, "t [s]", false, fs);
-  }
-  dl->AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), kAxis, 0.0f, 0, 1.0f);
+  if (!draws_changing(layers)) return;
 
   dl->PushClipRect(ImVec2(r.x0, r.y0 - 4 * u), ImVec2(r.x1, r.y1 + 4 * u), true);
   std::vector<ImVec2> pts;

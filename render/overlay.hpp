@@ -53,7 +53,16 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   std::vector<std::string> values;  // per series: current value shown in the legend
 };
-void draw_plot(ImDrawList* dl, const PlotSpec& plot, const OverlayStyle& s);
+// What a call draws of its part of the overlay: everything, only what is the
+// same in every frame of a render (kept in the renderer's backdrop), or only
+// what changes. Fixed then Changing draws the pixels All draws.
+enum class Layers { All, Fixed, Changing };
+inline bool draws_fixed(Layers l) { return l != Layers::Changing; }
+inline bool draws_changing(Layers l) { return l != Layers::Fixed; }
+
+// Fixed: title, grid, ticks, frame; changing: the curves up to t_now and the
+// legend with the current values (drawn over the curves).
+void draw_plot(ImDrawList* dl, const PlotSpec& plot, const OverlayStyle& s, Layers layers = Layers::All);
 
 // Vertical colour bar for `range` (display units) with ticks and a title.
 void draw_colour_bar(ImDrawList* dl, Rect bar, const NiceRange& range, const std::function<Rgb(double)>& colour,

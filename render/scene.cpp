@@ -32,18 +32,23 @@ std::vector<int> cluster_numbers(const Model& model) {
   return number;
 }
 
+std::vector<Capsule> ghost_capsules(const Model& model, const SceneStyle& style) {
+  std::vector<Capsule> ghost;
+  if (!style.ghost) return ghost;
+  for (const auto& el : model.elements)
+    for (int s = 0; s + 1 < static_cast<int>(el.path.size()); ++s)
+      ghost.push_back(capsule(model.nodes[el.path[s]].xyz, model.nodes[el.path[s + 1]].xyz,
+                              0.5 * style.cable_radius(), 1.0f, palette::ghost, 0.55f, 1.0f));
+  return ghost;
+}
+
 SceneGeometry build_scene(const Model& model, const std::vector<Eigen::Vector3d>& positions,
                           const Eigen::VectorXd& forces, const ActuatorSet& actuators,
                           const SceneStyle& style) {
   SceneGeometry g;
   // Minimum widths in pixels: without them a 1 px cable breaks into dashes.
   const float cable_px = 1.6f, strut_px = 2.5f, node_px = 3.5f;
-  if (style.ghost) {
-    for (const auto& el : model.elements)
-      for (int s = 0; s + 1 < static_cast<int>(el.path.size()); ++s)
-        g.underlay.push_back(capsule(model.nodes[el.path[s]].xyz, model.nodes[el.path[s + 1]].xyz,
-                                     0.5 * style.cable_radius(), 1.0f, palette::ghost, 0.55f, 1.0f));
-  }
+  g.fixed_underlay = ghost_capsules(model, style);
   // A member whose rest length is driven: a halo in the actuator colour
   // around every segment, under the member itself.
   for (const Actuator& a : actuators) {

@@ -57,7 +57,11 @@ inline const Rgb text = rgb_hex(0x1e1e1e);
 Rgb cable_colour(double N, const SceneStyle& style);
 
 struct SceneGeometry {
-  std::vector<Capsule> underlay;  // grid and ghost: drawn first, write no depth
+  // Behind everything, writing no depth: first what every frame of a render
+  // draws alike (ground grid, ghost), which a frame may take from its
+  // renderer's backdrop instead, then the halos of rest-length actuators.
+  std::vector<Capsule> fixed_underlay;
+  std::vector<Capsule> underlay;
   std::vector<Capsule> solid;     // the deformed structure
 };
 
@@ -67,6 +71,10 @@ struct SceneGeometry {
 SceneGeometry build_scene(const Model& model, const std::vector<Eigen::Vector3d>& positions,
                           const Eigen::VectorXd& forces, const ActuatorSet& actuators,
                           const SceneStyle& style);
+
+// The ghost: the undeformed shape, faint, behind the deformed one (none
+// unless style.ghost).
+std::vector<Capsule> ghost_capsules(const Model& model, const SceneStyle& style);
 
 // Grid lines on the plane z = lo.z() covering [lo, hi] in x and y.
 std::vector<Capsule> ground_grid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
