@@ -272,6 +272,8 @@ void Animation::draw(FrameRenderer& renderer, int k, Image& out) const {
   }
   if (!backdrop) renderer.begin_frame(palette::background);
   const OverlayStyle s = overlay_style(renderer);
+  std::vector<PlotCurves> curves;
+  if (backdrop) curves = prepare_curves(renderer, s, t, states);
   ImDrawList* dl = renderer.overlay();
   for (size_t p = 0; p < states.size(); ++p) {
     auto positions = deformed_positions(model_, states[p], scale_);
@@ -282,7 +284,8 @@ void Animation::draw(FrameRenderer& renderer, int k, Image& out) const {
     renderer.draw_scene(cameras_[p], g);
     annotate_panel(dl, s, int(p), states[p], positions);
   }
-  if (options_.hud) draw_hud(dl, s, t, states, backdrop ? Layers::Changing : Layers::All);
+  if (options_.hud && backdrop) draw_hud(dl, s, t, states, Layers::Changing, &renderer, &curves);
+  else if (options_.hud) draw_hud(dl, s, t, states, Layers::All);
   renderer.end_frame(out);
 }
 
@@ -368,7 +371,7 @@ void Animation::annotate_panel(ImDrawList* dl, const OverlayStyle& s, int panel,
 // the same in every frame. Changing: the time, the panels' separators (on
 // the panels' edges) and the plots' curves and values.
 void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
-                         Layers layers) const {
+                         Layers layers, FrameRenderer* keep, std::vector<PlotCurves>* curves) const {
   const float u = s.unit, pad = 10.0f * u;
   const Layout& l = layout_;
   // Title block.
@@ -399,7 +402,7 @@ void Animation::draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const 
       dl->AddLine(ImVec2(x, l.scene.y0 + 4 * u), ImVec2(x, l.scene.y1 - 4 * u), to_imgui(rgb_hex(0xdddddd)), 1.0f);
     }
   if (draws_fixed(layers)) draw_legend(dl, s);
-  if (!cases_.empty()) draw_plots(dl, s, t, states, layers);
+  if (!cases_.empty()) draw_plots(dl, s, t, states, layers, keep, curves);
 }
 
 void Animation::draw_legend(ImDrawList* dl, const OverlayStyle& s) const {
@@ -470,9 +473,42 @@ void Animation::draw_legend(ImDrawList* dl, const OverlayStyle& s) const {
 
 }
 
-// Plots up to the current time.
+// Plots up to the current time: through `keep` (the changing layer of a
+// frame started from the backdrop) each plot's curves are drawn from the
+// columns that changed since the frame before, the rest kept from it.
 void Animation::draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
-                           Layers layers) const {
+                           Layers layers, FrameRenderer* keep, std::vector<PlotCurves>* curves) const {
+  const std::vector<PlotSpec> specs = plot_specs(s, t, states);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (!keep || !curves || i >= curves->size()) {
+      draw_plot(dl, specs[i], s, layers);
+      continue;
+    }
+    auto [callback, job] = keep->keep_curves(backdrop_key_, i);
+    draw_plot(dl, specs[i], s, layers, &(*curves)[i], callback, job);
+    keep->set_kept_curves(job, std::move((*curves)[i]));
+  }
+}
+
+// Before the frame draws: its plots' curves, and the columns the renderer
+// kept of them from the frame before copied back into the frame.
+std::vector<PlotCurves> Animation::prepare_curves(FrameRenderer& renderer, const OverlayStyle& s, double t,
+                                                  const std::vector<StructureState>& states) const {
+  std::vector<PlotCurves> curves;
+  if (!options_.hud || cases_.empty()) return curves;
+  const std::vector<PlotCurves>& kept = renderer.kept_curves(backdrop_key_);
+  for (const PlotSpec& spec : plot_specs(s, t, states)) {
+    curves.push_back(plot_curves(spec, s));
+    PlotCurves& c = curves.back();
+    if (curves.size() <= kept.size()) take_unchanged_columns(c, kept[curves.size() - 1]);
+    if (c.drawable && c.from_x > c.area.x0) renderer.restore_pixels({c.area.x0, c.area.y0, c.from_x, c.area.y1});
+  }
+  return curves;
+}
+
+std::vector<PlotSpec> Animation::plot_specs(const OverlayStyle& s, double t,
+                                            const std::vector<StructureState>& states) const {
+  std::vector<PlotSpec> specs;
   const float pad = 10.0f * s.unit;
   const Rect& pr = layout_.plots;
   float split = any_actuators_ ? pr.x0 + 0.5f * pr.width() : pr.x1;
@@ -501,8 +537,8 @@ void Animation::draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, cons
     disp.series.push_back(std::move(ser));
   }
   disp.x.step = nice_range(plot_t_.lo, plot_t_.hi, 7).step;
-  draw_plot(dl, disp, s, layers);
-  if (!any_actuators_) return;
+  specs.push_back(disp);
+  if (!any_actuators_) return specs;
   PlotSpec act;
   act.rect = {split + pad, pr.y0 + 0.4f * pad, pr.x1 - pad, pr.y1 - 0.5f * pad};
   Eigen::Vector3d first_direction = Eigen::Vector3d::UnitZ();
@@ -531,7 +567,8 @@ void Animation::draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, cons
       act.series.push_back(std::move(ser));
     }
   }
-  draw_plot(dl, act, s, layers);
+  specs.push_back(std::move(act));
+  return specs;
 }
 
 }  // namespace tensegrity::render

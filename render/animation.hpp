@@ -64,10 +64,13 @@ class Animation {
   void annotate_panel(ImDrawList* dl, const OverlayStyle& s, int panel, const StructureState& state,
                       const std::vector<Eigen::Vector3d>& positions) const;
   void draw_hud(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
-                Layers layers) const;
+                Layers layers, FrameRenderer* keep = nullptr, std::vector<PlotCurves>* curves = nullptr) const;
   void draw_legend(ImDrawList* dl, const OverlayStyle& s) const;
+  std::vector<PlotSpec> plot_specs(const OverlayStyle& s, double t, const std::vector<StructureState>& states) const;
+  std::vector<PlotCurves> prepare_curves(FrameRenderer& renderer, const OverlayStyle& s, double t,
+                                         const std::vector<StructureState>& states) const;
   void draw_plots(ImDrawList* dl, const OverlayStyle& s, double t, const std::vector<StructureState>& states,
-                  Layers layers) const;
+                  Layers layers, FrameRenderer* keep, std::vector<PlotCurves>* curves) const;
   // The renderer's backdrop for this animation: background, ground grid,
   // ghost and the HUD's fixed parts, none of which any frame draws over but
   // through the same sequence of blends (draw() takes the rest).

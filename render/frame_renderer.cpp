@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <mutex>
 #include <numeric>
@@ -86,6 +87,16 @@ struct FrameRenderer::Impl {
   GLuint backdrop_fbo = 0, backdrop_colour = 0;               // made by the first keep_backdrop
   std::uint64_t backdrop_key = 0;
   bool has_backdrop = false;
+  GLuint keep_fbo = 0, keep_colour = 0;                       // made by the first keep_curves
+  std::uint64_t kept_key = 0;
+  std::vector<PlotCurves> kept;                               // per plot: the curves kept_key's pixels show
+  struct KeepJob {
+    Impl* impl;
+    std::uint64_t key;
+    size_t plot;
+    PlotCurves curves;
+  };
+  std::deque<KeepJob> keep_jobs;                              // this frame's, run by end_frame
   GLuint program = 0, vao = 0, corner_vbo = 0, instance_vbo = 0;
   size_t instance_capacity = 0;
   struct {
@@ -135,15 +146,41 @@ struct FrameRenderer::Impl {
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
 
-  void make_backdrop() {
-    glGenFramebuffers(1, &backdrop_fbo);
-    glGenRenderbuffers(1, &backdrop_colour);
-    glBindRenderbuffer(GL_RENDERBUFFER, backdrop_colour);
+  // A rectangle of colour (top-left pixel coordinates) between framebuffers.
+  void copy_rect(GLuint from, GLuint to, const PixelRect& r) const {
+    const int h = settings.height;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(r.x0, h - r.y1, r.x1, h - r.y0, r.x0, h - r.y1, r.x1, h - r.y0, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+
+  // A colour-only framebuffer of the frame's size.
+  void make_colour_target(GLuint& fbo, GLuint& colour, const char* what) const {
+    glGenFramebuffers(1, &fbo);
+    glGenRenderbuffers(1, &colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, settings.width, settings.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, backdrop_colour);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("render: backdrop framebuffer is incomplete");
+      throw std::runtime_error(std::string("render: ") + what + " framebuffer is incomplete");
+  }
+  void make_backdrop() { make_colour_target(backdrop_fbo, backdrop_colour, "backdrop"); }
+
+  // Dear ImGui callback: the curves' pixels into the keep buffer, then the
+  // backend's state back (it draws on into the final framebuffer, scissored).
+  static void keep_job(const ImDrawList*, const ImDrawCmd* cmd) {
+    auto* job = static_cast<KeepJob*>(cmd->UserCallbackData);
+    Impl& m = *job->impl;
+    if (!job->curves.drawable) return;
+    m.copy_rect(m.final_fbo, m.keep_fbo, job->curves.area);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+    glEnable(GL_SCISSOR_TEST);
+    if (m.kept_key != job->key) m.kept.clear(), m.kept_key = job->key;
+    if (m.kept.size() <= job->plot) m.kept.resize(job->plot + 1);
+    m.kept[job->plot] = std::move(job->curves);
   }
 
   void new_imgui_frame() {
@@ -259,6 +296,8 @@ FrameRenderer::~FrameRenderer() {
     }
     if (m.backdrop_fbo) glDeleteFramebuffers(1, &m.backdrop_fbo);
     if (m.backdrop_colour) glDeleteRenderbuffers(1, &m.backdrop_colour);
+    if (m.keep_fbo) glDeleteFramebuffers(1, &m.keep_fbo);
+    if (m.keep_colour) glDeleteRenderbuffers(1, &m.keep_colour);
     glDeleteProgram(m.program);
     glDeleteBuffers(1, &m.corner_vbo);
     glDeleteBuffers(1, &m.instance_vbo);
@@ -287,6 +326,7 @@ void FrameRenderer::begin_frame(const Rgb& background) {
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  m.keep_jobs.clear();
   m.new_imgui_frame();
 }
 
@@ -320,8 +360,34 @@ bool FrameRenderer::begin_frame_from_backdrop(std::uint64_t key) {
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
+  m.keep_jobs.clear();
   m.new_imgui_frame();
   return true;
+}
+
+const std::vector<PlotCurves>& FrameRenderer::kept_curves(std::uint64_t key) {
+  auto& m = *impl_;
+  if (m.kept_key != key) m.kept.clear(), m.kept_key = key;
+  return m.kept;
+}
+
+void FrameRenderer::restore_pixels(const PixelRect& rect) {
+  auto& m = *impl_;
+  if (!m.keep_fbo || rect.x1 <= rect.x0 || rect.y1 <= rect.y0) return;
+  m.copy_rect(m.keep_fbo, m.final_fbo, rect);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+}
+
+std::pair<ImDrawCallback, void*> FrameRenderer::keep_curves(std::uint64_t key, size_t plot) {
+  auto& m = *impl_;
+  if (!m.keep_fbo) m.make_colour_target(m.keep_fbo, m.keep_colour, "kept pixels");
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  m.keep_jobs.push_back({&m, key, plot, PlotCurves{}});
+  return {&Impl::keep_job, &m.keep_jobs.back()};
+}
+
+void FrameRenderer::set_kept_curves(void* keep, PlotCurves curves) {
+  static_cast<Impl::KeepJob*>(keep)->curves = std::move(curves);
 }
 
 void FrameRenderer::draw_scene(const Camera& cam, const SceneGeometry& g) {

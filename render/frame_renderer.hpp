@@ -8,11 +8,14 @@
 #include "render/colormap.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"
+#include "render/overlay.hpp"
 #include "render/scene.hpp"
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 struct ImDrawList;
 struct ImFont;
@@ -64,6 +67,20 @@ class FrameRenderer {
   bool backdrop_supported() const;
   void keep_backdrop(std::uint64_t key);
   bool begin_frame_from_backdrop(std::uint64_t key);
+
+  // Pixels one frame keeps for the next: the plots' curves only grow, so a
+  // frame takes the columns no changed triangle reaches from the frame before
+  // (PlotCurves, overlay.hpp). kept_curves(key) is, per plot, the curves whose
+  // pixels the last frame of animation `key` kept (none when another
+  // animation kept pixels since); restore_pixels copies kept pixels into the
+  // current frame now (right after begin_frame_from_backdrop, before drawing);
+  // keep_curves returns the callback for draw_plot that, where the overlay
+  // has drawn them, keeps the curves' pixels (and the curves, moved in with
+  // set_kept_curves before end_frame).
+  const std::vector<PlotCurves>& kept_curves(std::uint64_t key);
+  void restore_pixels(const PixelRect& rect);
+  std::pair<ImDrawCallback, void*> keep_curves(std::uint64_t key, size_t plot);
+  void set_kept_curves(void* keep, PlotCurves curves);
 
  private:
   struct Impl;

@@ -60,9 +60,37 @@ enum class Layers { All, Fixed, Changing };
 inline bool draws_fixed(Layers l) { return l != Layers::Changing; }
 inline bool draws_changing(Layers l) { return l != Layers::Fixed; }
 
+// Pixel rectangle, top-left origin: columns [x0, x1), rows [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// A plot's curves and end markers as Dear ImGui tessellates them, made before
+// the frame draws them. The curves only grow from frame to frame: the columns
+// that no changed triangle reaches can be taken from the frame before (the
+// renderer keeps the curves' pixels, frame_renderer.hpp) instead of drawn.
+struct PlotCurves {
+  bool drawable = false;              // false: the plot has no room for curves
+  ImVec4 clip;                        // the curves' clip rectangle
+  PixelRect area;                     // its pixels, as the OpenGL3 backend's scissor covers them
+  std::vector<ImDrawVert> vertices;   // three per triangle, in drawing order
+  std::vector<size_t> item_end;       // per series its curve, then its marker: end in vertices
+  int from_x = 0;                     // columns of area left of this are in the frame already
+};
+// Needs the current Dear ImGui frame (its draw list data and display size).
+PlotCurves plot_curves(const PlotSpec& plot, const OverlayStyle& s);
+// Sets now.from_x to the first column that a triangle of either frame which
+// is not in the other reaches (area.x0 when they cannot be compared).
+void take_unchanged_columns(PlotCurves& now, const PlotCurves& before);
+
 // Fixed: title, grid, ticks, frame; changing: the curves up to t_now and the
-// legend with the current values (drawn over the curves).
-void draw_plot(ImDrawList* dl, const PlotSpec& plot, const OverlayStyle& s, Layers layers = Layers::All);
+// legend with the current values (drawn over the curves). With `curves`
+// (from plot_curves) the changing layer draws those triangles from their
+// from_x on; `after_curves` runs when the overlay is drawn, between the
+// curves and the legend.
+void draw_plot(ImDrawList* dl, const PlotSpec& plot, const OverlayStyle& s, Layers layers = Layers::All,
+               const PlotCurves* curves = nullptr, ImDrawCallback after_curves = nullptr,
+               void* after_curves_data = nullptr);
 
 // Vertical colour bar for `range` (display units) with ticks and a title.
 void draw_colour_bar(ImDrawList* dl, Rect bar, const NiceRange& range, const std::function<Rgb(double)>& colour,

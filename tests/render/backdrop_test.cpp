@@ -1,11 +1,14 @@
-// The backdrop (frame_renderer.hpp): frames that start from a copy of the
-// layers every frame draws alike must be the frames drawn layer by layer,
-// byte for byte, whatever is on screen and whichever animation drew last.
+// The backdrop and the kept curves (frame_renderer.hpp): frames that start
+// from a copy of the layers every frame draws alike, and take the plots'
+// unchanged columns from the frame before, must be the frames drawn layer by
+// layer, byte for byte, whatever is on screen and whichever animation drew last.
 #include "render/animation.hpp"
 #include "tests/render/render_support.hpp"
 #include "tests/render/synthetic_result.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace tensegrity::render {
 namespace {
@@ -83,6 +86,24 @@ TEST(Backdrop, FramesStartedFromItAreTheFramesDrawnLayerByLayer) {
         EXPECT_EQ(differ, 0u) << sc.name << " frame " << k << " of " << n;
       }
     }
+  // Frame after frame, as a render draws them: the plots' curves grow, and
+  // each frame takes the columns that did not change from the one before
+  // (FrameRenderer::kept_curves); then jumps back and forth, and a repeat.
+  for (auto& sc : scenes) {
+    const int n = sc.animation->frame_count();
+    std::vector<int> frames;
+    for (int k = 0; k < n; ++k) frames.push_back(k);
+    for (int k : {n - 1, n / 3, n / 3, 2 * n / 3, 1}) frames.push_back(std::clamp(k, 0, n - 1));
+    for (int k : frames) {
+      Image a, b;
+      sc.animation->draw(cached, k, a);
+      sc.animation->draw(direct, k, b);
+      size_t differ = 0;
+      for (size_t i = 0; i < a.rgb.size(); ++i) differ += a.rgb[i] != b.rgb[i];
+      EXPECT_EQ(differ, 0u) << sc.name << " frame " << k << " of " << n << " after the one before";
+      if (differ) break;
+    }
+  }
   // The frames compared do change: a backdrop holding a moving part would show.
   for (auto& sc : scenes) {
     if (sc.animation->frame_count() < 2) continue;
