@@ -1,7 +1,9 @@
 // The drawing machine for one frame size: a headless GL context, the frame's
 // framebuffer objects (optionally 4x MSAA), the capsule shader and a Dear
 // ImGui context whose draw lists form the overlay. The overlay is drawn after
-// the MSAA resolve, straight into the final image.
+// the MSAA resolve, straight into the final image. Without MSAA, frames start
+// from a backdrop of what every frame draws alike and take the plots' curves
+// that did not change from the frame before (docs/rendering.md, "Backdrop").
 #pragma once
 
 #include "render/camera.hpp"
