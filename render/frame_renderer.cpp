@@ -7,9 +7,14 @@
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <deque>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -51,6 +56,20 @@ GLuint link(const std::string& vert, const std::string& frag) {
   return p;
 }
 
+// llvmpipe's vertex stage mallocs a buffer for the vertices of every draw call
+// and frees it when the call is done: a few MB a frame for the overlay's plot
+// curves. glibc's default thresholds hand such blocks back to the kernel on
+// free (munmap, or trimming the heap), so every frame faulted them in again:
+// a fifth of the render's CPU time, most of it in the kernel. Keeping freed
+// memory in the heap costs at most the largest frame's worth of it.
+void keep_freed_memory() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);   // blocks up to 32 MiB from the heap (glibc's maximum)
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);  // the heap shrinks only past 256 MiB of free space at its top
+  });
+}
+
 // Overlay fonts: DejaVu (Debian's fonts-dejavu-core), else ImGui's built-in.
 const char* const kFontDirs[] = {"/usr/share/fonts/truetype/dejavu/", "/usr/share/fonts/dejavu/"};
 
@@ -65,6 +84,19 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlContext> context;
   GLuint scene_fbo = 0, scene_colour = 0, scene_depth = 0;    // multisampled when msaa > 0
   GLuint final_fbo = 0, final_colour = 0, final_depth = 0;
+  GLuint backdrop_fbo = 0, backdrop_colour = 0;               // made by the first keep_backdrop
+  std::uint64_t backdrop_key = 0;
+  bool has_backdrop = false;
+  GLuint keep_fbo = 0, keep_colour = 0;                       // made by the first keep_curves
+  std::uint64_t kept_key = 0;
+  std::vector<PlotCurves> kept;                               // per plot: the curves kept_key's pixels show
+  struct KeepJob {
+    Impl* impl;
+    std::uint64_t key;
+    size_t plot;
+    PlotCurves curves;
+  };
+  std::deque<KeepJob> keep_jobs;                              // this frame's, run by end_frame
   GLuint program = 0, vao = 0, corner_vbo = 0, instance_vbo = 0;
   size_t instance_capacity = 0;
   struct {
@@ -102,6 +134,59 @@ struct FrameRenderer::Impl {
     make(final_fbo, final_colour, final_depth, 0);
     if (n > 0) make(scene_fbo, scene_colour, scene_depth, n);
     else scene_fbo = final_fbo;
+  }
+
+  // Colour of the whole frame from one framebuffer to another (scissor off:
+  // it would clip the copy).
+  void copy_colour(GLuint from, GLuint to) const {
+    const int w = settings.width, h = settings.height;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+
+  // A rectangle of colour (top-left pixel coordinates) between framebuffers.
+  void copy_rect(GLuint from, GLuint to, const PixelRect& r) const {
+    const int h = settings.height;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(r.x0, h - r.y1, r.x1, h - r.y0, r.x0, h - r.y1, r.x1, h - r.y0, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+
+  // A colour-only framebuffer of the frame's size.
+  void make_colour_target(GLuint& fbo, GLuint& colour, const char* what) const {
+    glGenFramebuffers(1, &fbo);
+    glGenRenderbuffers(1, &colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, settings.width, settings.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error(std::string("render: ") + what + " framebuffer is incomplete");
+  }
+  void make_backdrop() { make_colour_target(backdrop_fbo, backdrop_colour, "backdrop"); }
+
+  // Dear ImGui callback: the curves' pixels into the keep buffer, then the
+  // backend's state back (it draws on into the final framebuffer, scissored).
+  static void keep_job(const ImDrawList*, const ImDrawCmd* cmd) {
+    auto* job = static_cast<KeepJob*>(cmd->UserCallbackData);
+    Impl& m = *job->impl;
+    if (!job->curves.drawable) return;
+    m.copy_rect(m.final_fbo, m.keep_fbo, job->curves.area);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+    glEnable(GL_SCISSOR_TEST);
+    if (m.kept_key != job->key) m.kept.clear(), m.kept_key = job->key;
+    if (m.kept.size() <= job->plot) m.kept.resize(job->plot + 1);
+    m.kept[job->plot] = std::move(job->curves);
+  }
+
+  void new_imgui_frame() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::GetIO().DeltaTime = 1.0f / 25.0f;
+    ImGui::NewFrame();
   }
 
   void make_program() {
@@ -186,6 +271,7 @@ FrameRenderer::FrameRenderer(const FrameSettings& settings) : impl_(std::make_un
   if (settings.msaa_samples < 0 || settings.msaa_samples > 16)
     bad_render_option("--msaa", "must be 0, 2 or 4");
   impl_->settings = settings;
+  keep_freed_memory();
   impl_->context = create_gl_context(settings.backend);
   if (settings.msaa_samples > 0) {
     GLint max_samples = 0;
@@ -208,6 +294,10 @@ FrameRenderer::~FrameRenderer() {
       ImGui_ImplOpenGL3_Shutdown();
       ImGui::DestroyContext(m.imgui);
     }
+    if (m.backdrop_fbo) glDeleteFramebuffers(1, &m.backdrop_fbo);
+    if (m.backdrop_colour) glDeleteRenderbuffers(1, &m.backdrop_colour);
+    if (m.keep_fbo) glDeleteFramebuffers(1, &m.keep_fbo);
+    if (m.keep_colour) glDeleteRenderbuffers(1, &m.keep_colour);
     glDeleteProgram(m.program);
     glDeleteBuffers(1, &m.corner_vbo);
     glDeleteBuffers(1, &m.instance_vbo);
@@ -236,10 +326,68 @@ void FrameRenderer::begin_frame(const Rgb& background) {
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGuiIO& io = ImGui::GetIO();
-  io.DeltaTime = 1.0f / 25.0f;
-  ImGui::NewFrame();
+  m.keep_jobs.clear();
+  m.new_imgui_frame();
+}
+
+bool FrameRenderer::backdrop_supported() const {
+  return impl_->settings.backdrop && impl_->scene_fbo == impl_->final_fbo;
+}
+
+void FrameRenderer::keep_backdrop(std::uint64_t key) {
+  auto& m = *impl_;
+  if (!backdrop_supported()) throw std::logic_error("render: this renderer keeps no backdrop");
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  glViewport(0, 0, m.settings.width, m.settings.height);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!m.backdrop_fbo) m.make_backdrop();
+  m.copy_colour(m.final_fbo, m.backdrop_fbo);
+  m.backdrop_key = key;
+  m.has_backdrop = true;
+  GLenum err = glGetError();
+  if (err != GL_NO_ERROR) throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " in a backdrop");
+}
+
+bool FrameRenderer::begin_frame_from_backdrop(std::uint64_t key) {
+  auto& m = *impl_;
+  if (!backdrop_supported() || !m.has_backdrop || m.backdrop_key != key) return false;
+  m.context->make_current();
+  ImGui::SetCurrentContext(m.imgui);
+  m.copy_colour(m.backdrop_fbo, m.final_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  glViewport(0, 0, m.settings.width, m.settings.height);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  m.keep_jobs.clear();
+  m.new_imgui_frame();
+  return true;
+}
+
+const std::vector<PlotCurves>& FrameRenderer::kept_curves(std::uint64_t key) {
+  auto& m = *impl_;
+  if (m.kept_key != key) m.kept.clear(), m.kept_key = key;
+  return m.kept;
+}
+
+void FrameRenderer::restore_pixels(const PixelRect& rect) {
+  auto& m = *impl_;
+  if (!m.keep_fbo || rect.x1 <= rect.x0 || rect.y1 <= rect.y0) return;
+  m.copy_rect(m.keep_fbo, m.final_fbo, rect);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+}
+
+std::pair<ImDrawCallback, void*> FrameRenderer::keep_curves(std::uint64_t key, size_t plot) {
+  auto& m = *impl_;
+  if (!m.keep_fbo) m.make_colour_target(m.keep_fbo, m.keep_colour, "kept pixels");
+  glBindFramebuffer(GL_FRAMEBUFFER, m.final_fbo);
+  m.keep_jobs.push_back({&m, key, plot, PlotCurves{}});
+  return {&Impl::keep_job, &m.keep_jobs.back()};
+}
+
+void FrameRenderer::set_kept_curves(void* keep, PlotCurves curves) {
+  static_cast<Impl::KeepJob*>(keep)->curves = std::move(curves);
 }
 
 void FrameRenderer::draw_scene(const Camera& cam, const SceneGeometry& g) {
@@ -266,12 +414,14 @@ void FrameRenderer::draw_scene(const Camera& cam, const SceneGeometry& g) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDisable(GL_CULL_FACE);
 
-  // Underlay (grid, ghost): behind everything, so it writes no depth.
-  if (!g.underlay.empty()) {
+  // Underlay (grid, ghost, halos): behind everything, so it writes no depth.
+  if (!g.fixed_underlay.empty() || !g.underlay.empty()) {
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
-    m.upload(g.underlay);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(g.underlay.size()));
+    m.sorted.assign(g.fixed_underlay.begin(), g.fixed_underlay.end());
+    m.sorted.insert(m.sorted.end(), g.underlay.begin(), g.underlay.end());
+    m.upload(m.sorted);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m.sorted.size()));
   }
   // Structure, far to near: each edge fringe blends over what lies behind it.
   if (!g.solid.empty()) {
@@ -319,7 +469,11 @@ void FrameRenderer::end_frame(Image& out) {
   for (int y = 0; y < h; ++y) {  // GL rows run bottom to top
     const std::uint8_t* src = m.readback.data() + static_cast<size_t>(h - 1 - y) * w * 4;
     std::uint8_t* dst = out.pixel(0, y);
-    for (int x = 0; x < w; ++x, src += 4, dst += 3) dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
+    // Four bytes a pixel, the next pixel overwriting the alpha byte: one load
+    // and one store each instead of three of a byte (the last pixel of a row
+    // takes its three bytes alone, not to spill into the next row).
+    for (int x = 0; x + 1 < w; ++x, src += 4, dst += 3) std::memcpy(dst, src, 4);
+    dst[0] = src[0], dst[1] = src[1], dst[2] = src[2];
   }
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " in a frame");
