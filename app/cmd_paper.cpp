@@ -107,8 +107,8 @@ struct StudyPlan {
   // The tower's robust placement (docs/afsa.md "Robust placement"): training
   // and test scenarios drawn from the model's uncertainty block. Fewer than
   // the block's own 100 and 200 (`optimize --robust` on the model runs those):
-  // every placement the search rates costs one gated closed loop per
-  // training scenario, and 40 keep the stage near 20 s on two cores.
+  // every placement the search rates costs one closed loop per training
+  // scenario, and 40 keep the stage under 10 s on two cores.
   int robust_scenarios = 40, robust_test_scenarios = 100;
   // Frame size: 720p keeps the overlay's text legible in the report's key
   // frames. The frame rate is computed per structure from its runs
@@ -611,6 +611,10 @@ void run_robust(Structure& s, const StudyPlan& plan, const Log& log) {
   spec.scenarios = plan.robust_scenarios;
   spec.test_scenarios = plan.robust_test_scenarios;
   spec.threads = plan.figure7.threads;
+  // Rated on their runs, as the study's other placement searches are (the
+  // stability gate would cost three times the runs; with it the same sets
+  // are chosen here: docs/performance.md).
+  spec.require_stable = false;
   spec.store = "";
   StudyProgress progress;
   progress.note = [&log](const std::string& line) { log(line); };
