@@ -54,6 +54,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <set>
@@ -398,6 +399,33 @@ std::vector<SearchResult> budget_baselines(int n, int count, EvaluationCache& sh
   return out;
 }
 
+// Every placement of `count` actuators rated through `shared` (so later
+// searches of it compute nothing again): the certified optimum the study's
+// searches are compared with.
+SearchResult enumerate_placements(const std::string& what, int n, int count, EvaluationCache& shared, int threads,
+                                  const Log& log) {
+  log(what + ": exhaustive search over all " + std::to_string(binomial(n, count)) + " placements of " +
+      std::to_string(count) + " actuators");
+  EvaluationCache cache([&shared](const Placement& x) { return shared(x); });
+  ExhaustiveOptions e;
+  e.threads = threads;
+  ProgressReporter bar("paper exhaustive " + what, "placements", log.quiet());
+  return exhaustive_search(n, count, cache, e, [&bar](long d, long t, double b) { bar(d, t, b); });
+}
+
+// The certificate of `best` against the Gramian bound, with the surrogate's
+// ranking over every set `enumerated` holds; none (said) when the model's
+// damping allows no Gramian.
+std::optional<CertificateRecord> enumerated_certificate(const PlacementProblem& problem, const Placement& best,
+                                                        int count, EvaluationCache& enumerated, const Log& log) {
+  try {
+    return certificate_of(problem, placement::SurrogateKind::LogDet, best, count, &enumerated);
+  } catch (const std::invalid_argument& e) {
+    log(std::string("no certificate: ") + e.what());
+    return std::nullopt;
+  }
+}
+
 // The beams' AFSA-best 4-actuator placement (the paper searched only the
 // tower; the "linear model vs the structure" part needs one per structure):
 // AFSA with the paper's smallest setting (30 fish x 30 generations, Table 10)
@@ -416,21 +444,10 @@ void search_beam(Structure& s, const AfsaOptions& a, bool certify, const Log& lo
   out.settings.store_placements_before = 0;
   record_search(out, result);
   std::vector<SearchResult> others;
-  if (certify) {
-    log(s.model().name + ": exhaustive search over all " + std::to_string(binomial(n, count)) + " placements");
-    EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
-    ExhaustiveOptions e;
-    e.threads = a.threads;
-    ProgressReporter bar("paper exhaustive " + s.key, "placements", log.quiet());
-    others.push_back(exhaustive_search(n, count, ecache, e, [&bar](long d, long t, double b) { bar(d, t, b); }));
-  }
+  if (certify) others.push_back(enumerate_placements(s.model().name, n, count, shared, a.threads, log));
   for (SearchResult& b : budget_baselines(n, count, shared, result, a)) others.push_back(std::move(b));
   record_comparison(out, result, others);
-  if (certify) try {
-      out.certificate = certificate_of(problem, placement::SurrogateKind::LogDet, result.best, count, &shared);
-    } catch (const std::invalid_argument& e) {
-      log(std::string("no certificate: ") + e.what());
-    }
+  if (certify) out.certificate = enumerated_certificate(problem, result.best, count, shared, log);
   const std::vector<std::string> best = problem.labels(result.best);
   record_runs(out, problem, result.best);
   write_optimize_file((s.dir / "afsa_4").string(), out);
@@ -493,25 +510,14 @@ void run_tower(Structure& s, const StudyPlan& plan, const reports::PaperTables& 
     out.settings.store_placements_before = store_before;  // > 0: wall time covers new placements only
     std::vector<SearchResult> certificate;
     if (certify) {
-      EvaluationCache ecache([&shared](const Placement& x) { return shared(x); });
-      ExhaustiveOptions e;
-      e.threads = a.threads;
-      log("exhaustive search over all " + std::to_string(binomial(n, count)) + " placements of " +
-          std::to_string(count) + " actuators");
-      ProgressReporter bar("paper exhaustive " + std::to_string(count) + " actuators", "placements", log.quiet());
-      certificate.push_back(exhaustive_search(n, count, ecache, e,
-                                              [&bar](long d, long t, double b) { bar(d, t, b); }));
+      certificate.push_back(enumerate_placements(s.model().name, n, count, shared, a.threads, log));
       for (SearchResult& b : budget_baselines(n, count, shared, result, a)) certificate.push_back(std::move(b));
     }
     record_search(out, result);
     record_comparison(out, result, certificate);
     // The certified optimum's counterpart on the Gramian surrogate, and how
     // the surrogate orders every set the exhaustive search rated.
-    if (certify) try {
-        out.certificate = certificate_of(problem, placement::SurrogateKind::LogDet, result.best, count, &shared);
-      } catch (const std::invalid_argument& e) {
-        log(std::string("no certificate: ") + e.what());
-      }
+    if (certify) out.certificate = enumerated_certificate(problem, result.best, count, shared, log);
     const std::vector<std::string> best = problem.labels(result.best);
     record_runs(out, problem, result.best);
     write_optimize_file((s.dir / folder).string(), out);
